@@ -1,0 +1,6 @@
+# Cooker stages, in dependency order. Each stage folder owns its CMakeLists.txt.
+foreach(dir import plan atlas texels capture radiosity shadow probes skin encode pack report cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,6 @@
+glim_add_executable(glimcook main.cpp inspect_command.cpp pack_command.cpp verify_command.cpp)
+foreach(lib glim_import glim_format glim_pack)
+  if(TARGET ${lib})
+    target_link_libraries(glimcook PRIVATE ${lib})
+  endif()
+endforeach()

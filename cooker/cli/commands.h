@@ -1,0 +1,11 @@
+// glimcook subcommands. Each returns the process exit code:
+// 0 success, 1 usage error, 2 bad input (message names the file and element).
+#pragma once
+
+namespace glim::cli {
+
+int runInspect(int argc, char** argv);  // glimcook inspect SCENE [--json]
+int runPack(int argc, char** argv);     // glimcook pack SCENE -o LEVEL.glim [--target ios|mac|pc]
+int runVerify(int argc, char** argv);   // glimcook verify LEVEL.glim [--json]
+
+}  // namespace glim::cli

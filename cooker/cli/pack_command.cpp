@@ -1,0 +1,13 @@
+// Placeholder until this subcommand is built.
+#include <cstdio>
+
+#include "cooker/cli/commands.h"
+
+namespace glim::cli {
+
+int runPack(int, char**) {
+  std::fprintf(stderr, "glimcook pack: not built yet\n");
+  return 1;
+}
+
+}  // namespace glim::cli
