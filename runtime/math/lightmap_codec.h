@@ -1,0 +1,102 @@
+// Lightmap texel storage: SH L1 luma + average chroma in two RGBA8 texels, as
+// DESIGN.md "Lightmap storage" and docs/lightmap-encoding.md describe.
+//   page A = (L0, L1x/L0, L1y/L0, L1z/L0)   page B = (chroma r, chroma g, DF shadow, reserved)
+// L0 is clamped to the level's luma range [0, maxLuma] and stored with a square-root
+// curve (more codes in the dark, where bounce-only areas live); L1 is stored relative to
+// L0 inside the sqrt(3) bound, so it costs no range of its own. One header for the
+// cooker, the runtime CPU path and the tests; the GLSL decode mirrors decodeLightmapTexel.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "runtime/math/color.h"
+#include "runtime/math/sh.h"
+
+namespace glim::math {
+
+struct LightmapTexel8 {
+  std::array<uint8_t, 4> a{0, 128, 128, 128};
+  std::array<uint8_t, 4> b{85, 85, 255, 255};
+};
+
+struct LightmapEncodeFlags {
+  bool clippedL0 = false;  // L0 luma above maxLuma
+  bool clippedL1 = false;  // |L1_i / L0| above sqrt(3) (only from non-physical input)
+};
+
+inline uint8_t quantizeUnorm8(float v) {
+  if (!(v > 0.0f)) return 0;  // also maps NaN to 0
+  if (v >= 1.0f) return 255;
+  return static_cast<uint8_t>(std::lround(v * 255.0f));
+}
+inline float dequantizeUnorm8(uint8_t q) { return float(q) * (1.0f / 255.0f); }
+
+// Encode accumulated incoming radiance `sh` at a texel whose mesh normal is `normal`.
+// maxLuma must be > 0 (the cooker guarantees it; a non-positive value is treated as tiny).
+inline LightmapTexel8 encodeLightmapTexel(const Sh1Rgb& sh, const glm::vec3& normal, float maxLuma,
+                                          uint8_t shadowDf, LightmapEncodeFlags* flags = nullptr) {
+  const float range = maxLuma > 1e-20f ? maxLuma : 1e-20f;
+  LightmapEncodeFlags f;
+  LightmapTexel8 t;
+
+  float l0 = luma(sh.c[0]);
+  glm::vec3 l1(luma(sh.c[3]), luma(sh.c[1]), luma(sh.c[2]));  // (x, y, z)
+  if (!std::isfinite(l0) || l0 < 0.0f) l0 = 0.0f;
+  if (l0 > range) f.clippedL0 = true;
+  float l0n = std::min(l0 / range, 1.0f);
+  t.a[0] = quantizeUnorm8(std::sqrt(l0n));
+
+  glm::vec3 ratio(0.0f);
+  if (l0 > 0.0f) ratio = l1 / l0;
+  const float bound = float(kShL1Bound);
+  for (int i = 0; i < 3; ++i) {
+    float r = std::isfinite(ratio[i]) ? ratio[i] : 0.0f;
+    if (std::fabs(r) > bound * (1.0f + 1e-5f)) f.clippedL1 = true;
+    r = std::clamp(r, -bound, bound);
+    t.a[1 + i] = quantizeUnorm8(r / bound * 0.5f + 0.5f);
+  }
+
+  // Average chroma: colour of the irradiance along the mesh normal; where that is
+  // (nearly) black, the colour of the mean radiance L0.
+  glm::vec3 e = glm::max(shIrradiance(sh, normal), glm::vec3(0.0f));
+  glm::vec3 colourSource = luma(e) > 1e-6f * std::max(l0, 1e-30f) ? e : glm::max(sh.c[0], glm::vec3(0.0f));
+  glm::vec2 chroma = chromaticity(colourSource);
+  t.b[0] = quantizeUnorm8(chroma.x);
+  t.b[1] = quantizeUnorm8(chroma.y);
+  t.b[2] = shadowDf;
+  t.b[3] = 255;
+  if (flags) *flags = f;
+  return t;
+}
+
+struct DecodedLightmapTexel {
+  Sh1 luma;            // SH L1 of incoming luma radiance
+  glm::vec3 chromaRgb; // colour with luma 1
+  float shadowDf;      // distance-field value, 0.5 = shadow edge
+};
+
+inline DecodedLightmapTexel decodeLightmapTexel(const LightmapTexel8& t, float maxLuma) {
+  DecodedLightmapTexel d;
+  float q = dequantizeUnorm8(t.a[0]);
+  float l0 = q * q * maxLuma;
+  const float bound = float(kShL1Bound);
+  glm::vec3 ratio;
+  for (int i = 0; i < 3; ++i) ratio[i] = (dequantizeUnorm8(t.a[1 + i]) * 2.0f - 1.0f) * bound;
+  glm::vec3 l1 = ratio * l0;
+  d.luma.c = {l0, l1.y, l1.z, l1.x};
+  d.chromaRgb = chromaToUnitLumaRgb(glm::vec2(dequantizeUnorm8(t.b[0]), dequantizeUnorm8(t.b[1])));
+  d.shadowDf = dequantizeUnorm8(t.b[2]);
+  return d;
+}
+
+// RGB irradiance at a shading normal n (unit) from a decoded texel: what the shader computes.
+inline glm::vec3 lightmapIrradiance(const DecodedLightmapTexel& d, const glm::vec3& n) {
+  return std::max(shIrradiance(d.luma, n), 0.0f) * d.chromaRgb;
+}
+
+}  // namespace glim::math

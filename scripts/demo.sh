@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The main job on the bundled sample level: set up, build, generate the courtyard level,
+# inspect it, cook it for every target, verify the cooked files, and report device capabilities.
+# Outputs go to out/ (or $GLIM_OUT).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="${GLIM_OUT:-$root/out}"
+bash "$root/scripts/setup.sh"
+bash "$root/scripts/build.sh"
+bin="${GLIM_BUILD_DIR:-$root/build}/bin"
+mkdir -p "$out"
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "device capabilities (headless GLES2 and GL3)"
+"$bin/glim-info" --api gles2 | tee "$out/device-gles2.txt"
+"$bin/glim-info" --api gl3 --json > "$out/device-gl3.json"
+
+step "generate the sample level"
+"$bin/glim-make-sample" courtyard -o "$out/courtyard"
+
+step "inspect"
+"$bin/glimcook" inspect "$out/courtyard/courtyard.gltf" | tee "$out/courtyard-inspect.txt"
+"$bin/glimcook" inspect "$out/courtyard/courtyard-draco.gltf" --json > "$out/courtyard-draco-inspect.json"
+
+for target in ios mac pc; do
+  step "cook for $target"
+  "$bin/glimcook" pack "$out/courtyard/courtyard.gltf" -o "$out/courtyard-$target.glim" --target "$target"
+  "$bin/glimcook" verify "$out/courtyard-$target.glim"
+done
+
+step "outputs"
+echo "sample level (glTF):      $out/courtyard/courtyard.gltf"
+echo "sample level (Draco glTF): $out/courtyard/courtyard-draco.gltf"
+echo "importer report:          $out/courtyard-inspect.txt"
+for target in ios mac pc; do
+echo "cooked level ($target):      $out/courtyard-$target.glim"
+done
+echo "device capabilities:      $out/device-gles2.txt, $out/device-gl3.json"
