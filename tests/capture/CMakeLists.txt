@@ -1,0 +1,2 @@
+glim_add_test(test_capture test_cube_sh.cpp)
+target_link_libraries(test_capture PRIVATE glim_capture)
