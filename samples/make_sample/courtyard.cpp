@@ -1,0 +1,246 @@
+#include "samples/make_sample/courtyard.h"
+
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtx/quaternion.hpp>
+
+#include "samples/make_sample/box_mesh.h"
+#include "samples/make_sample/sphere_mesh.h"
+
+namespace glim::sample {
+namespace {
+
+constexpr float kHalfExtent = 20.0f;     // the courtyard is 40 m x 40 m
+constexpr float kWallHeight = 4.0f;
+constexpr float kWallThickness = 0.4f;
+constexpr float kTexelsPerMeter = 6.0f;
+constexpr float kArcadeDepth = 5.2f;     // from the north wall's inner face
+constexpr float kArcadeCeiling = 3.5f;   // underside of the roof slab
+constexpr float kRoofThickness = 0.3f;
+constexpr float kBenchHeight = 0.8f;
+
+const glm::vec3 kUp{0.0f, 1.0f, 0.0f};
+
+glm::quat yaw(float radians) { return glm::angleAxis(radians, kUp); }
+
+// A gap in a wall: [from, to] along the wall, [bottom, top] in height.
+struct Opening {
+  float from, to, bottom, top;
+};
+
+// A straight wall whose local +X runs along `axis` from `start` (mid-thickness, ground level).
+struct WallRun {
+  const char* name;
+  glm::vec3 start;
+  bool alongZ;
+  float length;
+  std::vector<Opening> openings;  // sorted by `from`
+};
+
+class CourtyardBuilder {
+ public:
+  SampleScene scene;
+
+  int material(const char* name, glm::vec3 albedo, float metallic, float roughness) {
+    scene.materials.push_back({name, glm::vec4(albedo, 1.0f), metallic, roughness, std::nullopt});
+    return static_cast<int>(scene.materials.size()) - 1;
+  }
+
+  // Boxes of the same size, faces and material share one mesh (one glTF mesh, many nodes).
+  int boxMesh(const char* name, glm::vec3 size, BoxFaces faces, int mat, bool lightmapped) {
+    const auto key = std::make_tuple(size.x, size.y, size.z, faces, mat, lightmapped);
+    if (auto it = boxes_.find(key); it != boxes_.end()) return it->second;
+    char label[96];
+    std::snprintf(label, sizeof label, "%s_%.2fx%.2fx%.2f", name, double(size.x), double(size.y), double(size.z));
+    const int index = addMesh(label, buildBoxMesh(size, faces, lightmapUV(lightmapped)), mat);
+    boxes_.emplace(key, index);
+    return index;
+  }
+
+  int sphereMesh(const char* name, float radius, int subdivisions, int mat, bool lightmapped) {
+    return addMesh(name, buildSphereMesh(radius, subdivisions, lightmapUV(lightmapped)), mat);
+  }
+
+  int node(int parent, const std::string& name, glm::vec3 translation, int mesh = -1) {
+    SampleNode n;
+    n.name = name;
+    n.translation = translation;
+    n.mesh = mesh;
+    scene.nodes.push_back(std::move(n));
+    const int index = static_cast<int>(scene.nodes.size()) - 1;
+    if (parent < 0) scene.roots.push_back(index);
+    else scene.nodes[static_cast<size_t>(parent)].children.push_back(index);
+    return index;
+  }
+
+  SampleNode& at(int index) { return scene.nodes[static_cast<size_t>(index)]; }
+
+  // A camera node at `eye` looking at `target` (glTF cameras look down their -Z).
+  void camera(int parent, const char* name, glm::vec3 eye, glm::vec3 target, float yfov) {
+    scene.cameras.push_back({name, yfov, 16.0f / 9.0f, 0.05f, 200.0f});
+    const int n = node(parent, name, eye);
+    at(n).rotation = glm::quatLookAtRH(glm::normalize(target - eye), kUp);
+    at(n).camera = static_cast<int>(scene.cameras.size()) - 1;
+  }
+
+  // Full-height pieces between openings, and sill/lintel pieces below/above each.
+  void wall(int parent, const WallRun& run, int mat) {
+    const glm::vec3 along = run.alongZ ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+    const glm::quat rotation = run.alongZ ? yaw(-glm::half_pi<float>()) : glm::quat(1, 0, 0, 0);
+    int piece = 0;
+    auto place = [&](float from, float to, float bottom, float top, BoxFaces faces) {
+      const glm::vec3 size(to - from, top - bottom, kWallThickness);
+      const int mesh = boxMesh("wall", size, faces, mat, true);
+      const glm::vec3 centre = run.start + along * (0.5f * (from + to)) + kUp * (0.5f * (bottom + top));
+      const int n = node(parent, std::string(run.name) + "_" + std::to_string(piece++), centre, mesh);
+      at(n).rotation = rotation;
+    };
+    float cursor = 0.0f;
+    for (const Opening& o : run.openings) {
+      if (o.from > cursor) place(cursor, o.from, 0.0f, kWallHeight, kNoBottom);
+      if (o.bottom > 0.0f) place(o.from, o.to, 0.0f, o.bottom, kNoBottom);  // sill: top face seen
+      if (o.top < kWallHeight) place(o.from, o.to, o.top, kWallHeight, kAllFaces);  // lintel: underside seen
+      cursor = o.to;
+    }
+    if (cursor < run.length) place(cursor, run.length, 0.0f, kWallHeight, kNoBottom);
+  }
+
+ private:
+  LightmapUV lightmapUV(bool lightmapped) const {
+    return lightmapped ? LightmapUV::atDensity(kTexelsPerMeter) : LightmapUV::none();
+  }
+
+  int addMesh(const std::string& name, MeshData data, int mat) {
+    scene.meshes.push_back({name, std::move(data), mat});
+    return static_cast<int>(scene.meshes.size()) - 1;
+  }
+
+  std::map<std::tuple<float, float, float, BoxFaces, int, bool>, int> boxes_;
+};
+
+}  // namespace
+
+float skinSphereRadiusMetres(float curvature) {
+  const float inverseRadiusCm = curvature * (1.0f / kSkinRadiusMinCm - 1.0f / kSkinRadiusMaxCm) +
+                                1.0f / kSkinRadiusMaxCm;
+  return 0.01f / inverseRadiusCm;
+}
+
+SampleScene buildCourtyard() {
+  CourtyardBuilder b;
+  SampleScene& s = b.scene;
+  s.name = "courtyard";
+  s.texelsPerMeter = kTexelsPerMeter;
+  s.probes = {{-19.5f, 0.5f, -19.5f}, {19.5f, 6.5f, 19.5f}, 2.0f};
+  // Linear radiance. Sky irradiance on open ground is about pi * 0.5; the sun gives ~8x that.
+  s.sky = {{0.18f, 0.35f, 0.85f}, {0.65f, 0.75f, 0.90f}, {0.20f, 0.18f, 0.15f}};
+  s.sun = {"sun", {1.0f, 0.93f, 0.82f}, 12.0f};
+
+  // Albedos stay below 0.8: no real building material is white.
+  const int ground = b.material("courtyard_paving", {0.42f, 0.40f, 0.36f}, 0.0f, 0.9f);
+  const int plaster = b.material("wall_plaster", {0.70f, 0.66f, 0.58f}, 0.0f, 0.85f);
+  const int stone = b.material("column_stone", {0.60f, 0.58f, 0.54f}, 0.0f, 0.7f);
+  const int roof = b.material("roof_terracotta", {0.55f, 0.30f, 0.20f}, 0.0f, 0.8f);
+  const int wood = b.material("bench_wood", {0.45f, 0.30f, 0.18f}, 0.0f, 0.75f);
+  const int gold = b.material("panel_yellow_metal", {1.00f, 0.78f, 0.20f}, 1.0f, 0.3f);
+  const int red = b.material("paint_red", {0.60f, 0.12f, 0.10f}, 0.0f, 0.6f);
+  const int blue = b.material("paint_blue", {0.10f, 0.22f, 0.60f}, 0.0f, 0.4f);
+  const int green = b.material("paint_green", {0.15f, 0.40f, 0.12f}, 0.0f, 0.6f);
+  const int orange = b.material("paint_orange", {0.70f, 0.35f, 0.08f}, 0.0f, 0.4f);
+  const int skin = b.material("skin", {0.80f, 0.56f, 0.46f}, 0.0f, 0.5f);
+  s.materials[static_cast<size_t>(skin)].skinCurvatureScale = kSkinCurvatureScale;
+
+  // Ground: the top face of a zero-height box, one lightmap chart.
+  b.node(-1, "ground", {0, 0, 0},
+         b.boxMesh("ground", {2 * kHalfExtent, 0, 2 * kHalfExtent}, kFacePosY, ground, true));
+
+  // Perimeter walls: north solid (behind the arcade), doorways south and west, windows east.
+  const float inner = kHalfExtent - kWallThickness;
+  const float mid = kHalfExtent - 0.5f * kWallThickness;
+  const int walls = b.node(-1, "walls", {0, 0, 0});
+  b.wall(walls, {"wall_north", {-kHalfExtent, 0, -mid}, false, 2 * kHalfExtent, {}}, plaster);
+  b.wall(walls, {"wall_south", {-kHalfExtent, 0, mid}, false, 2 * kHalfExtent, {{19.0f, 21.0f, 0.0f, 3.0f}}}, plaster);
+  b.wall(walls, {"wall_west", {-mid, 0, -inner}, true, 2 * inner, {{23.6f, 25.6f, 0.0f, 3.0f}}}, plaster);
+  b.wall(walls, {"wall_east", {mid, 0, -inner}, true, 2 * inner,
+                 {{14.8f, 16.4f, 1.2f, 2.6f}, {24.8f, 26.4f, 1.2f, 2.6f}}}, plaster);
+
+  // Arcade: a roof slab on a colonnade; the sun comes from behind it, so the
+  // walk underneath sees only sky through the colonnade and bounced light.
+  const int arcade = b.node(-1, "arcade", {0, 0, 0});
+  const float roofFront = -inner + kArcadeDepth;
+  b.node(arcade, "arcade_roof", {0, kArcadeCeiling + 0.5f * kRoofThickness, -inner + 0.5f * kArcadeDepth},
+         b.boxMesh("roof", {2 * inner, kRoofThickness, kArcadeDepth}, kFacePosY | kFaceNegY | kFacePosZ, roof, true));
+  const int column = b.boxMesh("column", {0.4f, kArcadeCeiling, 0.4f}, kNoBottom & ~kFacePosY, stone, true);
+  for (int i = 0; i < 10; ++i) {
+    b.node(arcade, "arcade_column_" + std::to_string(i),
+           {-18.0f + 4.0f * static_cast<float>(i), 0.5f * kArcadeCeiling, roofFront - 0.4f}, column);
+  }
+  const float lampZ = -inner + 0.5f * kArcadeDepth;
+  for (const auto& [name, x] : {std::pair{"lamp_west", -10.0f}, std::pair{"lamp_east", 10.0f}}) {
+    const int lamp = b.node(arcade, name, {x, 2.8f, lampZ});
+    b.at(lamp).shapeLight = ShapeLightDesc{ShapeLightDesc::Type::Sphere, 0.15f, {}, {30.0f, 22.0f, 12.0f}};
+  }
+  const int panelLight = b.node(arcade, "arcade_box_light", {0, kArcadeCeiling - 0.05f, lampZ});
+  b.at(panelLight).shapeLight = ShapeLightDesc{ShapeLightDesc::Type::Box, 0, {1.2f, 0.08f, 0.5f}, {10.0f, 10.0f, 9.5f}};
+
+  // Free-standing pieces in the open courtyard.
+  const int props = b.node(-1, "props", {0, 0, 0});
+  const int obelisk = b.boxMesh("obelisk", {0.5f, 5.0f, 0.5f}, kNoBottom, stone, true);
+  b.node(props, "obelisk_west", {-8.0f, 2.5f, 6.0f}, obelisk);
+  b.node(props, "obelisk_east", {8.0f, 2.5f, 6.0f}, obelisk);
+  b.node(props, "plinth", {0, 0.25f, 2.0f}, b.boxMesh("plinth", {3.0f, 0.5f, 3.0f}, kNoBottom, stone, true));
+  b.node(props, "stone_ball", {0, 0.5f + 0.6f, 2.0f}, b.sphereMesh("stone_ball", 0.6f, 8, stone, true));
+  // The yellow metallic panel hangs on the south wall's sunlit inner face.
+  b.node(props, "metal_panel", {8.0f, 1.8f, inner - 0.03f},
+         b.boxMesh("panel", {2.4f, 1.6f, 0.06f}, kAllFaces & ~kFacePosZ, gold, true));
+  const glm::vec3 bench{4.0f, 0.5f * kBenchHeight, 11.0f};
+  b.node(props, "skin_bench", bench, b.boxMesh("bench", {1.6f, kBenchHeight, 0.5f}, kNoBottom, wood, true));
+
+  // Dynamic objects, probe-lit (no lightmap UVs): two in sun, two under the arcade.
+  const int dynamic = b.node(-1, "dynamic", {0, 0, 0});
+  const int crate = b.boxMesh("crate_red", {0.8f, 0.8f, 0.8f}, kAllFaces, red, false);
+  const int crateGreen = b.boxMesh("crate_green", {0.8f, 0.8f, 0.8f}, kAllFaces, green, false);
+  const int crateSun = b.node(dynamic, "crate_sun", {-4.0f, 0.4f, 8.0f}, crate);
+  b.at(crateSun).rotation = yaw(glm::radians(25.0f));
+  b.node(dynamic, "ball_sun", {6.0f, 0.35f, 2.0f}, b.sphereMesh("ball_blue", 0.35f, 10, blue, false));
+  b.node(dynamic, "crate_shade", {-8.0f, 0.4f, -17.5f}, crateGreen);
+  b.node(dynamic, "ball_shade", {10.0f, 0.35f, -16.5f}, b.sphereMesh("ball_orange", 0.35f, 10, orange, false));
+  for (int n : b.at(dynamic).children) b.at(n).dynamic = true;
+
+  // Skin spheres in a row on the bench, smallest (highest curvature) first.
+  // They are dynamic: skin belongs to characters, and a 2 cm sphere is far
+  // below the lightmap's 1/6 m texels anyway.
+  const int skinRow = b.node(-1, "skin_row", bench + kUp * (0.5f * kBenchHeight));
+  constexpr float kGap = 0.06f;
+  float rowLength = kGap * (kSkinCurvatures.size() - 1);
+  for (float c : kSkinCurvatures) rowLength += 2.0f * skinSphereRadiusMetres(c);
+  float x = -0.5f * rowLength;
+  for (float c : kSkinCurvatures) {
+    const float r = skinSphereRadiusMetres(c);
+    char name[48];
+    std::snprintf(name, sizeof name, "skin_sphere_%.1fcm", double(r * 100.0f));
+    const int n = b.node(skinRow, name, {x + r, r, 0}, b.sphereMesh(name, r, 8, skin, false));
+    b.at(n).dynamic = true;
+    x += 2.0f * r + kGap;
+  }
+
+  // Sun: 25 degrees above the horizon from the north-north-west, so walls
+  // cast shadows over twice their height and the arcade stays in shade.
+  const float elevation = glm::radians(25.0f), azimuth = glm::radians(30.0f);
+  const glm::vec3 travel(std::cos(elevation) * std::sin(azimuth), -std::sin(elevation),
+                         std::cos(elevation) * std::cos(azimuth));
+  const int sun = b.node(-1, "sun", {0, 30.0f, 0});
+  b.at(sun).rotation = glm::quatLookAtRH(travel, kUp);
+  b.at(sun).sun = true;
+
+  const int cameras = b.node(-1, "cameras", {0, 0, 0});
+  b.camera(cameras, "overview", {0, 28.0f, 34.0f}, {0, 0, -2.0f}, 0.9f);
+  b.camera(cameras, "arcade", {-17.0f, 1.7f, lampZ + 1.2f}, {6.0f, 1.2f, lampZ - 0.2f}, 1.0f);
+  b.camera(cameras, "skin", bench + glm::vec3(0, 0.65f, 0.9f), bench + glm::vec3(0, 0.48f, 0), 0.6f);
+  return s;
+}
+
+}  // namespace glim::sample

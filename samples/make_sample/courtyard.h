@@ -1,0 +1,28 @@
+// The "courtyard" sample level: a 40 m x 40 m walled courtyard with a roofed
+// arcade along its north side, lit by a low sun and a gradient sky, with
+// static lamps under the arcade, a metallic panel, dynamic props and a row of
+// skin spheres. Metres, +Y up, the courtyard centred on the origin.
+#pragma once
+
+#include <array>
+
+#include "samples/make_sample/sample_scene.h"
+
+namespace glim::sample {
+
+// Skin curvature mapping. The pre-integrated skin model works in centimetres:
+// its ring radius r spans [2, 16] cm, curvature 1/r, and the seed's shader
+// maps curvature c in [0,1] to 1/r = c * (1/2 - 1/16) + 1/16. A world-space
+// curvature in 1/m times curvatureScale gives 1/cm, hence 0.01.
+inline constexpr float kSkinCurvatureScale = 0.01f;
+inline constexpr float kSkinRadiusMinCm = 2.0f;
+inline constexpr float kSkinRadiusMaxCm = 16.0f;
+
+// The skin spheres sit at c = 1, 0.75, 0.5, 0.25, 0: both ends and the middle
+// of the curvature range, i.e. radii 2, 2.56, 3.56, 5.82 and 16 cm.
+inline constexpr std::array<float, 5> kSkinCurvatures = {1.0f, 0.75f, 0.5f, 0.25f, 0.0f};
+float skinSphereRadiusMetres(float curvature);
+
+SampleScene buildCourtyard();
+
+}  // namespace glim::sample
