@@ -16,6 +16,7 @@
 
 #include "runtime/math/color.h"
 #include "runtime/math/sh.h"
+#include "runtime/math/unorm.h"
 
 namespace glim::math {
 
@@ -28,13 +29,6 @@ struct LightmapEncodeFlags {
   bool clippedL0 = false;  // L0 luma above maxLuma
   bool clippedL1 = false;  // |L1_i / L0| above sqrt(3) (only from non-physical input)
 };
-
-inline uint8_t quantizeUnorm8(float v) {
-  if (!(v > 0.0f)) return 0;  // also maps NaN to 0
-  if (v >= 1.0f) return 255;
-  return static_cast<uint8_t>(std::lround(v * 255.0f));
-}
-inline float dequantizeUnorm8(uint8_t q) { return float(q) * (1.0f / 255.0f); }
 
 // Encode accumulated incoming radiance `sh` at a texel whose mesh normal is `normal`.
 // maxLuma must be > 0 (the cooker guarantees it; a non-positive value is treated as tiny).
@@ -49,7 +43,7 @@ inline LightmapTexel8 encodeLightmapTexel(const Sh1Rgb& sh, const glm::vec3& nor
   if (!std::isfinite(l0) || l0 < 0.0f) l0 = 0.0f;
   if (l0 > range) f.clippedL0 = true;
   float l0n = std::min(l0 / range, 1.0f);
-  t.a[0] = quantizeUnorm8(std::sqrt(l0n));
+  t.a[0] = encodeUnorm8(std::sqrt(l0n));
 
   glm::vec3 ratio(0.0f);
   if (l0 > 0.0f) ratio = l1 / l0;
@@ -58,7 +52,7 @@ inline LightmapTexel8 encodeLightmapTexel(const Sh1Rgb& sh, const glm::vec3& nor
     float r = std::isfinite(ratio[i]) ? ratio[i] : 0.0f;
     if (std::fabs(r) > bound * (1.0f + 1e-5f)) f.clippedL1 = true;
     r = std::clamp(r, -bound, bound);
-    t.a[1 + i] = quantizeUnorm8(r / bound * 0.5f + 0.5f);
+    t.a[1 + i] = encodeUnorm8(r / bound * 0.5f + 0.5f);
   }
 
   // Average chroma: colour of the irradiance along the mesh normal; where that is
@@ -66,8 +60,8 @@ inline LightmapTexel8 encodeLightmapTexel(const Sh1Rgb& sh, const glm::vec3& nor
   glm::vec3 e = glm::max(shIrradiance(sh, normal), glm::vec3(0.0f));
   glm::vec3 colourSource = luma(e) > 1e-6f * std::max(l0, 1e-30f) ? e : glm::max(sh.c[0], glm::vec3(0.0f));
   glm::vec2 chroma = chromaticity(colourSource);
-  t.b[0] = quantizeUnorm8(chroma.x);
-  t.b[1] = quantizeUnorm8(chroma.y);
+  t.b[0] = encodeUnorm8(chroma.x);
+  t.b[1] = encodeUnorm8(chroma.y);
   t.b[2] = shadowDf;
   t.b[3] = 255;
   if (flags) *flags = f;
@@ -82,15 +76,15 @@ struct DecodedLightmapTexel {
 
 inline DecodedLightmapTexel decodeLightmapTexel(const LightmapTexel8& t, float maxLuma) {
   DecodedLightmapTexel d;
-  float q = dequantizeUnorm8(t.a[0]);
+  float q = decodeUnorm8(t.a[0]);
   float l0 = q * q * maxLuma;
   const float bound = float(kShL1Bound);
   glm::vec3 ratio;
-  for (int i = 0; i < 3; ++i) ratio[i] = (dequantizeUnorm8(t.a[1 + i]) * 2.0f - 1.0f) * bound;
+  for (int i = 0; i < 3; ++i) ratio[i] = (decodeUnorm8(t.a[1 + i]) * 2.0f - 1.0f) * bound;
   glm::vec3 l1 = ratio * l0;
   d.luma.c = {l0, l1.y, l1.z, l1.x};
-  d.chromaRgb = chromaToUnitLumaRgb(glm::vec2(dequantizeUnorm8(t.b[0]), dequantizeUnorm8(t.b[1])));
-  d.shadowDf = dequantizeUnorm8(t.b[2]);
+  d.chromaRgb = chromaToUnitLumaRgb(glm::vec2(decodeUnorm8(t.b[0]), decodeUnorm8(t.b[1])));
+  d.shadowDf = decodeUnorm8(t.b[2]);
   return d;
 }
 

@@ -1,2 +1,2 @@
-glim_add_test(test_capture test_cube_sh.cpp)
+glim_add_test(test_capture test_cube_sh.cpp test_embree_capture.cpp)
 target_link_libraries(test_capture PRIVATE glim_capture)

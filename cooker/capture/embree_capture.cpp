@@ -1,0 +1,272 @@
+#include "cooker/capture/embree_capture.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "cooker/capture/cube_sh.h"
+
+namespace glim::cook {
+
+namespace {
+
+// What a geometry id stands for, and its world-space triangles for hit normals.
+struct GeometryInfo {
+  SurfaceHit::Kind kind = SurfaceHit::Kind::Mesh;
+  int instance = -1;
+  int primitive = -1;
+  int shapeLight = -1;
+  std::vector<float> positions;    // xyz per vertex (Embree reads it in place, padded)
+  std::vector<uint32_t> indices;   // 3 per triangle
+};
+
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// Two uniform numbers in [0, 1) from a 64-bit hash (24 bits each: exact in float).
+glm::dvec2 hashToUnit2(uint64_t h) {
+  return {double(h & 0xFFFFFF) / double(1 << 24), double((h >> 24) & 0xFFFFFF) / double(1 << 24)};
+}
+
+const glm::vec3 kBoxCorners[8] = {{-0.5f, -0.5f, -0.5f}, {0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, -0.5f},
+                                  {-0.5f, 0.5f, -0.5f}, {-0.5f, -0.5f, 0.5f}, {0.5f, -0.5f, 0.5f},
+                                  {0.5f, 0.5f, 0.5f},   {-0.5f, 0.5f, 0.5f}};
+// Outward-facing, counter-clockwise.
+const uint32_t kBoxTriangles[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                    3, 6, 2, 3, 7, 6, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
+
+class EmbreeCapture final : public RadianceCapture {
+ public:
+  EmbreeCapture() = default;
+  ~EmbreeCapture() override {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+  }
+  EmbreeCapture(const EmbreeCapture&) = delete;
+  EmbreeCapture& operator=(const EmbreeCapture&) = delete;
+
+  Status build(const Scene& scene, const EmbreeSceneOptions& options) {
+    // One build thread: Embree's BVH (and so tie-breaking between equally near hits)
+    // must not depend on how many cores the machine has.
+    device_ = rtcNewDevice("threads=1,set_affinity=0");
+    if (!device_) return makeError("Embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+    scene_ = rtcNewScene(device_);
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+    for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
+      const Instance& inst = scene.instances[ii];
+      if (inst.dynamic && !options.includeDynamic) continue;
+      if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
+      const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+      for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+        const Primitive& prim = mesh.primitives[pi];
+        if (prim.indices.empty()) continue;
+        GeometryInfo g;
+        g.kind = SurfaceHit::Kind::Mesh;
+        g.instance = int(ii);
+        g.primitive = int(pi);
+        g.positions.reserve(prim.positions.size() * 3 + 1);
+        for (const glm::vec3& p : prim.positions) {
+          glm::vec3 w = glm::vec3(inst.transform * glm::vec4(p, 1.0f));
+          g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
+        }
+        g.indices = prim.indices;
+        addTriangles(std::move(g));
+      }
+    }
+    if (options.includeShapeLights) {
+      for (size_t li = 0; li < scene.shapeLights.size(); ++li) {
+        const ShapeLight& light = scene.shapeLights[li];
+        GeometryInfo g;
+        g.kind = SurfaceHit::Kind::ShapeLight;
+        g.shapeLight = int(li);
+        if (light.type == ShapeType::Sphere) {
+          addSphere(std::move(g), glm::vec3(light.transform[3]), light.radius);
+        } else {
+          for (const glm::vec3& c : kBoxCorners) {
+            glm::vec3 w = glm::vec3(light.transform * glm::vec4(c * light.size, 1.0f));
+            g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
+          }
+          g.indices.assign(std::begin(kBoxTriangles), std::end(kBoxTriangles));
+          addTriangles(std::move(g));
+        }
+      }
+    }
+    rtcCommitScene(scene_);
+    RTCError err = rtcGetDeviceError(device_);
+    if (err != RTC_ERROR_NONE) return makeError("Embree: scene build failed (error " + std::to_string(int(err)) + ")");
+    return {};
+  }
+
+  CaptureResult capture(const std::vector<CapturePoint>& points, const RadianceFn& radiance,
+                        const CaptureOptions& options) const override {
+    auto start = std::chrono::steady_clock::now();
+    const int n = std::max(1, options.cubeResolution);
+    const CubeLayout layout = makeCubeLayout(n);
+    CaptureResult result;
+    result.sh.resize(points.size());
+    result.backFaceFraction.assign(points.size(), 0.0f);
+    std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
+
+    unsigned threads = options.threads > 0 ? unsigned(options.threads) : std::max(1u, std::thread::hardware_concurrency());
+    threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, points.size())));
+    std::atomic<size_t> next{0};
+    constexpr size_t kChunk = 16;
+    auto worker = [&]() {
+      for (;;) {
+        size_t begin = next.fetch_add(kChunk);
+        if (begin >= points.size()) return;
+        size_t end = std::min(points.size(), begin + kChunk);
+        for (size_t i = begin; i < end; ++i)
+          capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i]);
+      }
+    };
+    if (threads <= 1) {
+      worker();
+    } else {
+      std::vector<std::thread> pool;
+      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+      for (auto& t : pool) t.join();
+    }
+    for (size_t i = 0; i < points.size(); ++i) {
+      result.stats.rays += rays[i];
+      result.stats.backFaceHits += back[i];
+      result.backFaceFraction[i] = rays[i] ? float(double(back[i]) / double(rays[i])) : 0.0f;
+    }
+    result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+
+ private:
+  void addTriangles(GeometryInfo g) {
+    g.positions.push_back(0.0f);  // Embree reads vertex buffers 16 bytes at a time
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, g.positions.data(), 0,
+                               3 * sizeof(float), (g.positions.size() - 1) / 3);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, g.indices.data(), 0,
+                               3 * sizeof(uint32_t), g.indices.size() / 3);
+    attach(geom, std::move(g));
+  }
+
+  void addSphere(GeometryInfo g, const glm::vec3& centre, float radius) {
+    g.positions = {centre.x, centre.y, centre.z, radius};
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, g.positions.data(), 0,
+                               4 * sizeof(float), 1);
+    attach(geom, std::move(g));
+  }
+
+  void attach(RTCGeometry geom, GeometryInfo g) {
+    geometries_.push_back(std::make_unique<GeometryInfo>(std::move(g)));  // stable buffer addresses
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    if (ids_.size() <= id) ids_.resize(id + 1, -1);
+    ids_[id] = int(geometries_.size() - 1);
+  }
+
+  void capturePoint(const CapturePoint& p, size_t pointIndex, const CubeLayout& layout, const RadianceFn& radiance,
+                    const CaptureOptions& options, math::Sh1Rgb& out, uint64_t& rayCount, uint64_t& backCount) const {
+    const glm::vec3 origin = p.position + p.normal * options.normalOffset;
+    const int n = layout.n;
+    const double h = 2.0 / n;
+    std::array<glm::dvec3, 4> acc{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+
+    for (int face = 0; face < 6; ++face) {
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          const size_t k = layout.index(face, i, j);
+          glm::vec3 dir = layout.centres[k];
+          std::array<double, 4> w = layout.weights[k];
+          if (options.jitter) {
+            // Uniform in the texel's face coordinates, weighted by the integrand
+            // Y_i·dω/(ds dt): an unbiased estimate of the texel's share of the projection.
+            uint64_t hsh = splitmix64(splitmix64((uint64_t(options.seed) << 32) ^ pointIndex) ^ k);
+            glm::dvec2 r = hashToUnit2(hsh);
+            double s = -1.0 + (i + r.x) * h, t = -1.0 + (j + r.y) * h;
+            glm::dvec3 d = cubeDirection(face, s, t);
+            double jac = h * h / std::pow(1.0 + s * s + t * t, 1.5);
+            dir = glm::vec3(d);
+            w = {math::kShY0 * jac, math::kShY1 * d.y * jac, math::kShY1 * d.z * jac, math::kShY1 * d.x * jac};
+          }
+          if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) continue;  // below the surface: no light
+
+          RTCRayHit rh;
+          rh.ray.org_x = origin.x; rh.ray.org_y = origin.y; rh.ray.org_z = origin.z;
+          rh.ray.dir_x = dir.x; rh.ray.dir_y = dir.y; rh.ray.dir_z = dir.z;
+          rh.ray.tnear = 0.0f;
+          rh.ray.tfar = std::numeric_limits<float>::infinity();
+          rh.ray.mask = 0xFFFFFFFFu;
+          rh.ray.flags = 0;
+          rh.ray.time = 0.0f;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(scene_, &context, &rh);
+          ++rayCount;
+
+          SurfaceHit hit = describeHit(rh, origin, dir);
+          if (hit.backFace) ++backCount;
+          glm::dvec3 L(radiance(hit, dir));
+          for (int c = 0; c < 4; ++c) acc[c] += w[c] * L;
+        }
+      }
+    }
+    for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[c]);
+  }
+
+  SurfaceHit describeHit(const RTCRayHit& rh, const glm::vec3& origin, const glm::vec3& dir) const {
+    SurfaceHit hit;
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    const GeometryInfo& g = *geometries_[size_t(ids_[rh.hit.geomID])];
+    hit.kind = g.kind;
+    hit.instance = g.instance;
+    hit.primitive = g.primitive;
+    hit.shapeLight = g.shapeLight;
+    hit.triangle = rh.hit.primID;
+    hit.barycentric = {rh.hit.u, rh.hit.v};
+    hit.distance = rh.ray.tfar;
+    hit.position = origin + dir * rh.ray.tfar;
+    if (g.kind == SurfaceHit::Kind::ShapeLight && g.indices.empty()) {
+      hit.geometricNormal = glm::normalize(hit.position - glm::vec3(g.positions[0], g.positions[1], g.positions[2]));
+    } else {
+      const uint32_t* tri = &g.indices[size_t(rh.hit.primID) * 3];
+      auto vtx = [&](uint32_t v) { return glm::vec3(g.positions[v * 3], g.positions[v * 3 + 1], g.positions[v * 3 + 2]); };
+      glm::vec3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
+      glm::vec3 ng = glm::cross(b - a, c - a);  // counter-clockwise front, as glTF
+      float len = glm::length(ng);
+      hit.geometricNormal = len > 0.0f ? ng / len : glm::vec3(0.0f);
+    }
+    hit.backFace = glm::dot(hit.geometricNormal, dir) > 0.0f;
+    return hit;
+  }
+
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::vector<std::unique_ptr<GeometryInfo>> geometries_;
+  std::vector<int> ids_;  // Embree geometry id -> geometries_ index
+};
+
+}  // namespace
+
+Result<std::unique_ptr<RadianceCapture>> makeEmbreeCapture(const Scene& scene, const EmbreeSceneOptions& options) {
+  auto capture = std::make_unique<EmbreeCapture>();
+  Status s = capture->build(scene, options);
+  if (!s) return s.error();
+  return std::unique_ptr<RadianceCapture>(std::move(capture));
+}
+
+}  // namespace glim::cook

@@ -1,0 +1,70 @@
+// RadianceCapture: given points (position + normal), the incoming radiance at
+// each as L1 SH RGB, by capturing an N×N-per-face cube map around it. What a ray
+// sees is the caller's business (a RadianceFn: sky on a miss, the current pass's
+// outgoing radiance on a hit), so one backend serves every radiosity pass and the
+// probes. Backends: rays through Embree (embree_capture.h); a GL raster backend,
+// as the engine notes bake on the GPU, can come later behind this interface.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "runtime/math/sh.h"
+
+namespace glim::cook {
+
+struct CapturePoint {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};  // unit; directions below it carry no light
+  bool fullSphere = false;             // probes: capture every direction
+};
+
+struct SurfaceHit {
+  enum class Kind : uint8_t { Miss, Mesh, ShapeLight };
+  Kind kind = Kind::Miss;
+  int instance = -1;        // Scene::instances index (Kind::Mesh)
+  int primitive = -1;       // primitive within the instance's mesh
+  uint32_t triangle = 0;    // triangle within the primitive
+  glm::vec2 barycentric{0.0f};  // (u, v) of vertices 1 and 2
+  int shapeLight = -1;      // Scene::shapeLights index (Kind::ShapeLight)
+  float distance = 0.0f;
+  bool backFace = false;    // the ray hit the side opposite the geometric normal
+  glm::vec3 position{0.0f};
+  glm::vec3 geometricNormal{0.0f};  // world space, unit, facing the winding's front
+};
+
+// Radiance arriving along -direction from what the ray hit (or the sky on a miss).
+// Called concurrently from several threads: it must not mutate shared state.
+using RadianceFn = std::function<glm::vec3(const SurfaceHit& hit, const glm::vec3& direction)>;
+
+struct CaptureOptions {
+  int cubeResolution = 32;   // N: texels per cube face edge
+  bool jitter = false;       // stratified: one ray at a seeded random spot inside each cube texel
+  uint32_t seed = 1;
+  int threads = 0;           // 0 = all cores
+  float normalOffset = 1e-3f;  // ray origins move this far (metres) along the normal
+};
+
+struct CaptureStats {
+  uint64_t rays = 0;
+  uint64_t backFaceHits = 0;
+  double seconds = 0.0;
+};
+
+struct CaptureResult {
+  std::vector<math::Sh1Rgb> sh;          // one per point
+  std::vector<float> backFaceFraction;   // share of traced rays that hit a back face
+  CaptureStats stats;
+};
+
+class RadianceCapture {
+ public:
+  virtual ~RadianceCapture() = default;
+  virtual CaptureResult capture(const std::vector<CapturePoint>& points, const RadianceFn& radiance,
+                                const CaptureOptions& options) const = 0;
+};
+
+}  // namespace glim::cook

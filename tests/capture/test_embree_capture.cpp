@@ -1,0 +1,157 @@
+// The Embree capture backend against analytic irradiance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "cooker/capture/embree_capture.h"
+
+namespace {
+
+using namespace glim::cook;
+using glim::math::shIrradiance;
+constexpr double kPi = 3.14159265358979323846;
+
+// A quad of half-size `h` at height y, facing +Y (or -Y).
+void addQuad(Scene& scene, float h, float y, bool up = true) {
+  Primitive p;
+  p.positions = {{-h, y, -h}, {h, y, -h}, {h, y, h}, {-h, y, h}};
+  p.indices = up ? std::vector<uint32_t>{0, 2, 1, 0, 3, 2} : std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
+  Mesh m;
+  m.primitives.push_back(p);
+  scene.meshes.push_back(m);
+  Instance inst;
+  inst.mesh = int(scene.meshes.size() - 1);
+  scene.instances.push_back(inst);
+}
+
+// Axis-aligned box [-1,1]^3 whose faces face inward (inside = front) or outward.
+void addBox(Scene& scene, bool inward) {
+  Primitive p;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) p.positions.push_back({x ? 1.f : -1.f, y ? 1.f : -1.f, z ? 1.f : -1.f});
+  // Outward counter-clockwise faces of the cube with vertex index x + 2y + 4z.
+  std::vector<uint32_t> out = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                               2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  if (inward)
+    for (size_t t = 0; t < out.size(); t += 3) std::swap(out[t + 1], out[t + 2]);
+  p.indices = out;
+  Mesh m;
+  m.primitives.push_back(p);
+  scene.meshes.push_back(m);
+  Instance inst;
+  inst.mesh = int(scene.meshes.size() - 1);
+  scene.instances.push_back(inst);
+}
+
+std::vector<CapturePoint> planePoints(int count) {
+  std::vector<CapturePoint> pts;
+  for (int i = 0; i < count; ++i) pts.push_back({{float(i) * 0.37f - 3.0f, 0.0f, float(i % 7) - 3.0f}, {0, 1, 0}});
+  return pts;
+}
+
+TEST(EmbreeCapture, UniformSkyOverAnUnoccludedPlaneGivesPiL) {
+  Scene scene;
+  addQuad(scene, 500.0f, 0.0f);
+  auto capture = makeEmbreeCapture(scene);
+  ASSERT_TRUE(capture.ok()) << capture.message();
+  const float L = 1.7f;
+  RadianceFn sky = [L](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(L) : glm::vec3(0.0f);
+  };
+  for (bool jitter : {false, true}) {
+    CaptureOptions opt;
+    opt.cubeResolution = 32;
+    opt.jitter = jitter;
+    CaptureResult r = (*capture)->capture(planePoints(20), sky, opt);
+    for (const auto& sh : r.sh) EXPECT_NEAR(shIrradiance(sh, {0, 1, 0}).g, kPi * L, 0.005 * kPi * L) << jitter;
+    EXPECT_EQ(r.stats.backFaceHits, 0u);
+    EXPECT_GT(r.stats.rays, 20u * 3u * 32u * 32u - 1u);
+  }
+}
+
+TEST(EmbreeCapture, InsideAnEmissiveBoxSeesPiLeAndNoBackFaces) {
+  Scene scene;
+  addBox(scene, /*inward=*/true);
+  auto capture = makeEmbreeCapture(scene);
+  ASSERT_TRUE(capture.ok());
+  const float Le = 0.8f;
+  RadianceFn emit = [Le](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Mesh && !h.backFace ? glm::vec3(Le) : glm::vec3(0.0f);
+  };
+  std::vector<CapturePoint> pts = {{{0, -1, 0}, {0, 1, 0}}, {{0.3f, 0.2f, 1}, {0, 0, -1}}, {{0, 0, 0}, {1, 0, 0}, true}};
+  CaptureResult r = (*capture)->capture(pts, emit, {});
+  EXPECT_NEAR(shIrradiance(r.sh[0], {0, 1, 0}).r, kPi * Le, 1e-3 * kPi * Le);
+  EXPECT_NEAR(shIrradiance(r.sh[1], {0, 0, -1}).r, kPi * Le, 1e-3 * kPi * Le);
+  EXPECT_NEAR(r.sh[2].c[0].r, 4.0 * kPi * glim::math::kShY0 * Le, 1e-3);  // full sphere: L0 of a constant
+  for (float f : r.backFaceFraction) EXPECT_EQ(f, 0.0f);
+}
+
+TEST(EmbreeCapture, PointsInsideSolidGeometrySeeBackFaces) {
+  Scene scene;
+  addBox(scene, /*inward=*/false);
+  auto capture = makeEmbreeCapture(scene);
+  ASSERT_TRUE(capture.ok());
+  RadianceFn black = [](const SurfaceHit&, const glm::vec3&) { return glm::vec3(0.0f); };
+  CaptureResult r = (*capture)->capture({{{0, 0, 0}, {0, 1, 0}, true}, {{0, 3, 0}, {0, -1, 0}}}, black, {});
+  EXPECT_EQ(r.backFaceFraction[0], 1.0f);
+  EXPECT_EQ(r.backFaceFraction[1], 0.0f);
+}
+
+TEST(EmbreeCapture, SphereLightGivesTheSolidAngleIrradiance) {
+  Scene scene;
+  addQuad(scene, 50.0f, 0.0f);
+  ShapeLight s;
+  s.type = ShapeType::Sphere;
+  s.radius = 0.5f;
+  s.radiance = glm::vec3(10.0f);
+  s.transform[3] = glm::vec4(0, 2, 0, 1);
+  scene.shapeLights.push_back(s);
+  auto capture = makeEmbreeCapture(scene);
+  ASSERT_TRUE(capture.ok());
+  RadianceFn fn = [&](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::ShapeLight ? scene.shapeLights[size_t(h.shapeLight)].radiance : glm::vec3(0.0f);
+  };
+  CaptureOptions opt;
+  opt.cubeResolution = 64;
+  opt.jitter = true;
+  CaptureResult r = (*capture)->capture({{{0, 0, 0}, {0, 1, 0}}}, fn, opt);
+  // A uniform cap of half-angle a about the normal: exact irradiance L·π·sin²a. Its SH L1
+  // projection is L0 = Y0·L·2π(1 − cos a), L1 = Y1·L·π·sin²a, whose irradiance is
+  // L·(π/2)·((1 − cos a) + sin²a): L1 keeps only ~3/4 of a small source's irradiance.
+  double sinA = 0.5 / 2.0, cosA = std::sqrt(1.0 - sinA * sinA);
+  double exact = 10.0 * kPi * sinA * sinA;
+  double want = 10.0 * kPi / 2.0 * ((1.0 - cosA) + sinA * sinA);
+  EXPECT_NEAR(want / exact, 0.76, 0.01);
+  EXPECT_NEAR(shIrradiance(r.sh[0], {0, 1, 0}).r, want, 0.03 * want);
+  EXPECT_NEAR(r.sh[0].c[0].r, glim::math::kShY0 * 10.0 * 2.0 * kPi * (1.0 - cosA), 0.03 * r.sh[0].c[0].r);
+}
+
+TEST(EmbreeCapture, BitIdenticalWhateverTheThreadCount) {
+  Scene scene;
+  addQuad(scene, 5.0f, 0.0f);
+  addQuad(scene, 2.0f, 1.5f, /*up=*/false);  // a roof
+  auto capture = makeEmbreeCapture(scene);
+  ASSERT_TRUE(capture.ok());
+  RadianceFn fn = [](const SurfaceHit& h, const glm::vec3& d) {
+    if (h.kind == SurfaceHit::Kind::Miss) return glm::vec3(1.0f, 0.5f + 0.5f * d.y, 0.2f);
+    return glm::vec3(0.1f * h.distance, float(h.triangle), h.barycentric.x);
+  };
+  CaptureOptions opt;
+  opt.cubeResolution = 16;
+  opt.jitter = true;
+  opt.threads = 1;
+  CaptureResult a = (*capture)->capture(planePoints(200), fn, opt);
+  opt.threads = 2;
+  CaptureResult b = (*capture)->capture(planePoints(200), fn, opt);
+  opt.threads = 7;
+  CaptureResult c = (*capture)->capture(planePoints(200), fn, opt);
+  ASSERT_EQ(a.sh.size(), b.sh.size());
+  EXPECT_EQ(std::memcmp(a.sh.data(), b.sh.data(), a.sh.size() * sizeof(a.sh[0])), 0);
+  EXPECT_EQ(std::memcmp(a.sh.data(), c.sh.data(), a.sh.size() * sizeof(a.sh[0])), 0);
+  // The roof shades the points under it.
+  EXPECT_LT(shIrradiance(a.sh[8], {0, 1, 0}).r, kPi * 0.9);
+}
+
+}  // namespace
