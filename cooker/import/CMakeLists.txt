@@ -5,3 +5,19 @@ target_link_libraries(glim_tinygltf PUBLIC draco::draco nlohmann_json::nlohmann_
 target_compile_options(glim_tinygltf PRIVATE -w)
 
 # glim_import (the importer) is defined below by the foundation work.
+
+# The importer: glTF 2.0 (+ Draco, lights, emissive strength, texture transform,
+# extras.glim) -> cook::Scene. See docs/gltf-conventions.md.
+glim_add_library(glim_import
+  import_scene.cpp
+  gltf_source.cpp
+  accessor_reader.cpp
+  draco_primitive.cpp
+  geometry.cpp
+  image_decode.cpp
+  materials.cpp
+  glim_extras.cpp
+  json_value.cpp
+  scene_graph.cpp
+  sky_image.cpp)
+target_link_libraries(glim_import PUBLIC glim_glm PRIVATE glim_tinygltf PkgConfig::OIIO)
