@@ -1,5 +1,6 @@
 #include "runtime/math/octahedral.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/math/unorm.h"
@@ -8,6 +9,15 @@ namespace glim::math {
 
 namespace {
 float signNotZero(float v) { return v >= 0.0f ? 1.0f : -1.0f; }
+
+glm::dvec3 octDecodeDouble(double ex, double ey) {
+  glm::dvec3 v(ex, ey, 1.0 - std::fabs(ex) - std::fabs(ey));
+  if (v.z < 0.0) {
+    v.x = (1.0 - std::fabs(ey)) * (ex >= 0.0 ? 1.0 : -1.0);
+    v.y = (1.0 - std::fabs(ex)) * (ey >= 0.0 ? 1.0 : -1.0);
+  }
+  return glm::normalize(v);
+}
 }  // namespace
 
 glm::vec2 octEncode(const glm::vec3& v) {
@@ -32,18 +42,22 @@ glm::vec3 octDecode(const glm::vec2& e) {
 
 OctSnorm16 encodeOctSnorm16(const glm::vec3& v) {
   const glm::vec2 p = octEncode(v);
-  const glm::vec3 n = glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f, 0.0f, 1.0f);
-  const float fx = std::floor(std::clamp(p.x, -1.0f, 1.0f) * 32767.0f);
-  const float fy = std::floor(std::clamp(p.y, -1.0f, 1.0f) * 32767.0f);
+  const glm::dvec3 n = glm::length(v) > 0.0f ? glm::normalize(glm::dvec3(v)) : glm::dvec3(0.0, 0.0, 1.0);
+  const double fx = std::floor(std::clamp(static_cast<double>(p.x), -1.0, 1.0) * 32767.0);
+  const double fy = std::floor(std::clamp(static_cast<double>(p.y), -1.0, 1.0) * 32767.0);
   OctSnorm16 best;
-  float bestDot = -2.0f;
+  double bestDistance = 1e9;
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
-      const float qx = std::clamp(fx + static_cast<float>(dx), -32767.0f, 32767.0f);
-      const float qy = std::clamp(fy + static_cast<float>(dy), -32767.0f, 32767.0f);
-      OctSnorm16 q{static_cast<int16_t>(qx), static_cast<int16_t>(qy)};
-      const float d = glm::dot(decodeOctSnorm16(q), n);
-      if (d > bestDot) { bestDot = d; best = q; }
+      const double qx = std::clamp(fx + dx, -32767.0, 32767.0);
+      const double qy = std::clamp(fy + dy, -32767.0, 32767.0);
+      // Judge the candidates in double: their float dot products with n all round to 1.
+      const glm::dvec3 d = octDecodeDouble(qx / 32767.0, qy / 32767.0);
+      const double distance = glm::length(d - n);
+      if (distance < bestDistance) {
+        bestDistance = distance;
+        best = OctSnorm16{static_cast<int16_t>(qx), static_cast<int16_t>(qy)};
+      }
     }
   }
   return best;

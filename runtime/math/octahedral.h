@@ -12,8 +12,8 @@
 namespace glim::math {
 
 // Worst-case angle between a unit vector and decodeOctSnorm16(encodeOctSnorm16(v)).
-// The encoding maps 2 radians-ish of sphere onto 65535 steps per axis; the
-// survey measures ~0.0035 degrees for 32-bit oct; we promise 1e-4 rad.
+// The survey measures 0.0035 degrees (6e-5 rad) for 2 x 16-bit "precise" oct;
+// we promise 1e-4 rad, checked over 200k directions in tests/format.
 constexpr float kOctSnorm16MaxErrorRadians = 1.0e-4f;
 
 glm::vec2 octEncode(const glm::vec3& unitVector);   // -> [-1,1]^2

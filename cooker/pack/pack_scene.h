@@ -1,0 +1,24 @@
+// cook::Scene -> format::Level for one target, without baked lighting: meshes
+// quantised (and split where the target has only 16-bit indices), textures
+// mip-chained and sized for the target, materials, instances, cameras and the
+// sun flattened. The meta section records what was not baked and why.
+#pragma once
+
+#include "cooker/import/scene.h"
+#include "cooker/pack/quantise_primitive.h"
+#include "platform/result.h"
+#include "runtime/format/level.h"
+
+namespace glim::pack {
+
+struct PackOptions {
+  format::Target target = format::Target::Pc;
+  float positionErrorBound = 0.0005f;  // metres, see QuantiseOptions
+  // Where the target lacks 32-bit indices: split primitives over 65535 vertices
+  // (true) or refuse them with an error naming the mesh (false).
+  bool splitLargePrimitives = true;
+};
+
+Result<format::Level> packScene(const cook::Scene& scene, const PackOptions& options);
+
+}  // namespace glim::pack

@@ -1,0 +1,33 @@
+#include "cooker/pack/target_profile.h"
+
+namespace glim::pack {
+
+namespace {
+
+// Reasons for each number: docs/targets.md.
+constexpr TargetProfile kProfiles[] = {
+    {format::Target::Ios, "ios", kDialectEssl100, 2048, 1024, false},
+    {format::Target::Mac, "mac", kDialectGlsl330 | kDialectEssl100, 4096, 2048, true},
+    {format::Target::Pc, "pc", kDialectGlsl330 | kDialectEssl100, 8192, 4096, true},
+};
+
+}  // namespace
+
+const TargetProfile& targetProfile(format::Target target) {
+  for (const auto& p : kProfiles) if (p.target == target) return p;
+  return kProfiles[2];
+}
+
+std::optional<format::Target> parseTarget(const std::string& name) {
+  for (const auto& p : kProfiles) if (name == p.name) return p.target;
+  return std::nullopt;
+}
+
+std::string dialectNames(uint32_t dialects) {
+  std::string s;
+  if (dialects & kDialectGlsl330) s += "glsl330";
+  if (dialects & kDialectEssl100) s += s.empty() ? "essl100" : "+essl100";
+  return s;
+}
+
+}  // namespace glim::pack

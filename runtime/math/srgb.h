@@ -1,0 +1,20 @@
+// sRGB transfer function (IEC 61966-2-1), exact piecewise form: textures are
+// decoded to linear before filtering and re-encoded after (mip chains), as the
+// GPU's sRGB sampling does.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace glim::math {
+
+inline float srgbToLinear(float s) {
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+inline float linearToSrgb(float l) {
+  if (!(l > 0.0f)) return 0.0f;
+  if (l >= 1.0f) return 1.0f;
+  return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
+
+}  // namespace glim::math

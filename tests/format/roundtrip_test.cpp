@@ -1,0 +1,138 @@
+// Every section written, read back, equal; the version policy on the way in.
+#include <gtest/gtest.h>
+
+#include "cooker/pack/encode_level.h"
+#include "runtime/format/reader.h"
+#include "tests/format/file_patch.h"
+#include "tests/format/sample_levels.h"
+
+namespace glim {
+namespace {
+
+using namespace format;
+
+Level roundTrip(const Level& level, LevelFileInfo* info = nullptr) {
+  auto bytes = pack::encodeLevel(level);
+  EXPECT_TRUE(bytes.ok()) << (bytes ? "" : bytes.message());
+  auto back = readLevel(bytes->data(), bytes->size(), "roundtrip.glim", info);
+  EXPECT_TRUE(back.ok()) << (back ? "" : back.message());
+  return back ? *back : Level{};
+}
+
+TEST(FormatRoundTrip, FullLevelEverySectionEqual) {
+  const Level level = testing::makeFullLevel(1);
+  LevelFileInfo info;
+  const Level back = roundTrip(level, &info);
+  // Field by field first, so a failure says which section broke.
+  EXPECT_EQ(back.target, level.target);
+  EXPECT_EQ(back.meta, level.meta);
+  EXPECT_EQ(back.meshes, level.meshes);
+  EXPECT_EQ(back.materials, level.materials);
+  EXPECT_EQ(back.textures, level.textures);
+  EXPECT_EQ(back.instances, level.instances);
+  EXPECT_EQ(back.lightmapPages, level.lightmapPages);
+  EXPECT_EQ(back.probeGrids, level.probeGrids);
+  EXPECT_EQ(back.hasStaticShadow, level.hasStaticShadow);
+  EXPECT_EQ(back.staticShadow, level.staticShadow);
+  EXPECT_EQ(back.skins, level.skins);
+  EXPECT_EQ(back.cameras, level.cameras);
+  EXPECT_EQ(back, level);
+  // All twelve section kinds are present in the file.
+  EXPECT_EQ(info.sections.size(), 12u);
+  for (const auto& s : info.sections) {
+    EXPECT_EQ(s.offset % kSectionAlignment, 0u) << sectionName(s.id);
+    EXPECT_FALSE(s.skipped);
+  }
+}
+
+TEST(FormatRoundTrip, MinimalAndEmptyLevels) {
+  const Level minimal = testing::makeMinimalLevel();
+  EXPECT_EQ(roundTrip(minimal), minimal);
+  Level empty;
+  empty.target = Target::Mac;
+  EXPECT_EQ(roundTrip(empty), empty);
+}
+
+TEST(FormatRoundTrip, EncodingIsDeterministic) {
+  auto a = pack::encodeLevel(testing::makeFullLevel(5));
+  auto b = pack::encodeLevel(testing::makeFullLevel(5));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(*a, *b);
+}
+
+TEST(FormatRoundTrip, BlobsAreSixteenByteAligned) {
+  auto bytes = pack::encodeLevel(testing::makeFullLevel(1));
+  ASSERT_TRUE(bytes.ok());
+  const int prim = testing::findSection(*bytes, SectionId::Primitives);
+  ASSERT_GE(prim, 0);
+  const SectionEntry e = testing::sectionEntry(*bytes, prim);
+  for (uint32_t i = 0; i < e.count; ++i) {
+    const auto r = testing::peek<PrimitiveRecord>(*bytes, e.offset + uint64_t{i} * e.recordSize);
+    for (uint32_t off : r.streamOffset) EXPECT_EQ((e.offset + off) % 16, 0u);
+  }
+}
+
+TEST(FormatRoundTrip, WriterRefusesInconsistentLevels) {
+  Level level = testing::makeFullLevel(1);
+  level.meshes[0].primitives[0].normals.pop_back();
+  auto r = pack::encodeLevel(level);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("mesh 0 'ground' primitive 0"), std::string::npos) << r.message();
+
+  level = testing::makeFullLevel(1);
+  level.instances[0].mesh = 9;
+  r = pack::encodeLevel(level);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("instance 0"), std::string::npos) << r.message();
+
+  level = testing::makeFullLevel(1);
+  level.materials[0].name = std::string("a\0b", 3);
+  EXPECT_FALSE(pack::encodeLevel(level).ok());
+}
+
+TEST(FormatVersion, NewerMinorWithUnknownSectionLoadsAndSkipsIt) {
+  auto bytes = pack::encodeLevel(testing::makeFullLevel(1));
+  ASSERT_TRUE(bytes.ok());
+  auto sections = testing::splitSections(*bytes);
+  sections.push_back({fourcc('F', 'U', 'T', 'R'), 8, 2, std::vector<uint8_t>(16, 0xAB)});
+  // The same unknown section in a file of this reader's own version is corruption.
+  const auto same = testing::assembleFile(sections, kMajorVersion, kMinorVersion, 0);
+  auto bad = readLevel(same.data(), same.size(), "same.glim");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("FUTR"), std::string::npos) << bad.message();
+  // A newer minor may also grow records: give cameras 16 extra bytes per record.
+  for (auto& s : sections) {
+    if (s.id != static_cast<uint32_t>(SectionId::Cameras)) continue;
+    std::vector<uint8_t> grown;
+    for (uint32_t i = 0; i < s.count; ++i) {
+      grown.insert(grown.end(), s.bytes.begin() + i * s.recordSize, s.bytes.begin() + (i + 1) * s.recordSize);
+      grown.insert(grown.end(), 16, 0xCD);
+    }
+    s.recordSize += 16;
+    s.bytes = grown;
+  }
+  const auto file = testing::assembleFile(sections, kMajorVersion, kMinorVersion + 1, 0);
+  LevelFileInfo info;
+  auto level = readLevel(file.data(), file.size(), "newer.glim", &info);
+  ASSERT_TRUE(level.ok()) << level.message();
+  EXPECT_EQ(level->minorVersion, kMinorVersion + 1);
+  Level expected = testing::makeFullLevel(1);
+  expected.minorVersion = kMinorVersion + 1;
+  EXPECT_EQ(*level, expected);
+  ASSERT_EQ(info.sections.size(), 13u);
+  EXPECT_TRUE(info.sections.back().skipped);
+}
+
+TEST(FormatVersion, FutureMajorIsRefusedNamingBothVersions) {
+  auto bytes = pack::encodeLevel(testing::makeMinimalLevel());
+  ASSERT_TRUE(bytes.ok());
+  const auto file = testing::assembleFile(testing::splitSections(*bytes), 2, 3, 0);
+  auto r = readLevel(file.data(), file.size(), "future.glim");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("future.glim"), std::string::npos);
+  EXPECT_NE(r.message().find("2.3 found"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("supports version 1."), std::string::npos) << r.message();
+}
+
+}  // namespace
+}  // namespace glim
