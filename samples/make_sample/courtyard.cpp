@@ -169,7 +169,7 @@ SampleScene buildCourtyard() {
 
   // Arcade: a roof slab on a colonnade; the sun comes from behind it, so the
   // walk underneath sees only sky through the colonnade and bounced light.
-  const int arcade = b.node(-1, "arcade", {0, 0, 0});
+  const int arcade = b.node(-1, "colonnade", {0, 0, 0});  // not "arcade": that is the camera
   const float roofFront = -inner + kArcadeDepth;
   b.node(arcade, "arcade_roof", {0, kArcadeCeiling + 0.5f * kRoofThickness, -inner + 0.5f * kArcadeDepth},
          b.boxMesh("roof", {2 * inner, kRoofThickness, kArcadeDepth}, kFacePosY | kFaceNegY | kFacePosZ, roof, true));
