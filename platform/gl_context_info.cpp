@@ -19,7 +19,7 @@ GlVersion parseGlVersion(const char* versionString) {
   } else if (std::strncmp(p, "OpenGL ES-", 10) == 0) {
     // ES 1.x profiles ("OpenGL ES-CM 1.1"): ES, but not one glim can use.
     version.es = true;
-    p = std::strchr(p, ' ');
+    p = std::strchr(p + 10, ' ');
     if (p == nullptr) return version;
     ++p;
   }
