@@ -58,7 +58,9 @@ Welded weldPositions(const std::vector<glm::vec3>& positions, double tolerance) 
 }
 
 // One normal per welded vertex: the mean of the file's normals that were
-// welded together, or the area-weighted face normal where there are none.
+// welded together, or, where there are none, the angle-weighted mean of the
+// face normals (Thuermer & Wuethrich; unlike area weighting it does not
+// depend on how a polygon was split into triangles). Faces wind CCW (glTF).
 std::vector<glm::dvec3> weldedNormals(const Primitive& prim, const Welded& w,
                                       const std::vector<uint32_t>& triangles) {
   std::vector<glm::dvec3> fromFile(w.positions.size(), glm::dvec3(0.0));
@@ -72,8 +74,18 @@ std::vector<glm::dvec3> weldedNormals(const Primitive& prim, const Welded& w,
     const glm::dvec3& a = w.positions[triangles[t]];
     const glm::dvec3& b = w.positions[triangles[t + 1]];
     const glm::dvec3& c = w.positions[triangles[t + 2]];
-    const glm::dvec3 n = glm::cross(b - a, c - a);  // length = 2 x area
-    for (int k = 0; k < 3; ++k) fromFaces[triangles[t + k]] += n;
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double len = glm::length(n);
+    if (!(len > 0.0)) continue;
+    const glm::dvec3* corner[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 e1 = *corner[(k + 1) % 3] - *corner[k];
+      const glm::dvec3 e2 = *corner[(k + 2) % 3] - *corner[k];
+      const double l1 = glm::length(e1), l2 = glm::length(e2);
+      if (!(l1 > 0.0 && l2 > 0.0)) continue;
+      const double angle = std::acos(std::clamp(glm::dot(e1, e2) / (l1 * l2), -1.0, 1.0));
+      fromFaces[triangles[t + k]] += (angle / len) * n;
+    }
   }
   std::vector<glm::dvec3> out(w.positions.size(), glm::dvec3(0.0));
   for (size_t v = 0; v < out.size(); ++v) {

@@ -18,11 +18,17 @@ glm::dvec3 ringProfile(const SkinProfile& profile, SkinConvention convention, do
   return evalProfile(profile, convention, 2.0 * radiusMm * std::abs(std::sin(0.5 * x)));
 }
 
+// The profile peaks at x = 0 with a width down to ~0.08 mm / r (the thinnest
+// Gaussian): breakpoints graded towards 0 make sure the nodes find it.
+std::vector<double> peakBreakpoints(double halfAngle) {
+  return gradedBreakpoints(0.0, halfAngle, 30);
+}
+
 glm::dvec3 ringWeight(const SkinProfile& profile, SkinConvention convention, double radiusMm,
                       const QuadratureOptions& options) {
   const double h = ringHalfAngle(convention);
   auto f = [&](double x) { return ringProfile(profile, convention, radiusMm, x); };
-  return 2.0 * integrateAdaptive(f, 0.0, h, {}, options).value;  // R is even in x
+  return 2.0 * integrateAdaptive(f, 0.0, h, peakBreakpoints(h), options).value;  // R is even in x
 }
 
 // Int_0^pi max(0, cos(theta + x)) g_l(theta) d theta in closed form, with
@@ -58,27 +64,38 @@ double curvatureFromRadius(double radiusMm) {
   return (1.0 / clampRadius(radiusMm) - 0.0625) / (0.5 - 0.0625);
 }
 
-glm::dvec3 integrateDirect(const SkinProfile& profile, SkinConvention convention, double ndotl,
-                           double radiusMm, const QuadratureOptions& options) {
-  const double r = clampRadius(radiusMm);
-  const double theta = std::acos(std::clamp(std::isnan(ndotl) ? 0.0 : ndotl, -1.0, 1.0));
+glm::dvec3 integrateDirectRing(const SkinProfile& profile, SkinConvention convention, double ndotl,
+                               double radiusMm, const QuadratureOptions& options) {
+  const double cosTheta = std::clamp(std::isnan(ndotl) ? 0.0 : ndotl, -1.0, 1.0);
+  const double r = radiusMm;
+  if (!(r > 0.0) || !std::isfinite(r)) return glm::dvec3(std::max(0.0, cosTheta));
+  const double theta = std::acos(cosTheta);
   const double h = ringHalfAngle(convention);
   auto f = [&](double x) {
     const double light = std::max(0.0, std::cos(theta + x));
     return light * ringProfile(profile, convention, r, x);
   };
   // Breakpoints: the profile's peak and every kink of the clamped cosine.
-  const std::vector<double> breaks = {0.0, 0.5 * kPi - theta, -0.5 * kPi - theta,
-                                      1.5 * kPi - theta, -1.5 * kPi - theta};
+  std::vector<double> breaks = peakBreakpoints(h);
+  breaks.insert(breaks.end(), {0.5 * kPi - theta, -0.5 * kPi - theta, 1.5 * kPi - theta,
+                               -1.5 * kPi - theta});
   const glm::dvec3 lit = integrateAdaptive(f, -h, h, breaks, options).value;
   return lit / ringWeight(profile, convention, r, options);
 }
 
-ZonalCoefficients integrateIndirect(const SkinProfile& profile, SkinConvention convention,
-                                    double radiusMm, const QuadratureOptions& options) {
+glm::dvec3 integrateDirect(const SkinProfile& profile, SkinConvention convention, double ndotl,
+                           double radiusMm, const QuadratureOptions& options) {
+  return integrateDirectRing(profile, convention, ndotl, clampRadius(radiusMm), options);
+}
+
+ZonalCoefficients integrateIndirectRing(const SkinProfile& profile, SkinConvention convention,
+                                        double radiusMm, const QuadratureOptions& options) {
+  const double r = radiusMm;
+  if (!(r > 0.0) || !std::isfinite(r)) {
+    return {glm::dvec3(kLambertZH0), glm::dvec3(kLambertZH1)};
+  }
   // Swapping the order of integration, the theta integral of the clamped
   // cosine against P_l is closed form; only the ring integral is numeric.
-  const double r = clampRadius(radiusMm);
   const double h = ringHalfAngle(convention);
   auto moment0 = [&](double x) {
     return clampedCosineMoment(0, x) * ringProfile(profile, convention, r, x);
@@ -86,12 +103,18 @@ ZonalCoefficients integrateIndirect(const SkinProfile& profile, SkinConvention c
   auto moment1 = [&](double x) {
     return clampedCosineMoment(1, x) * ringProfile(profile, convention, r, x);
   };
-  const std::vector<double> breaks = {0.0, -0.5 * kPi, 0.5 * kPi};
+  std::vector<double> breaks = peakBreakpoints(h);
+  breaks.insert(breaks.end(), {-0.5 * kPi, 0.5 * kPi});
   const glm::dvec3 w = ringWeight(profile, convention, r, options);
   ZonalCoefficients out;
   out.zh0 = 2.0 * kPi * kY0 * integrateAdaptive(moment0, -h, h, breaks, options).value / w;
   out.zh1 = 2.0 * kPi * kY1 * integrateAdaptive(moment1, -h, h, breaks, options).value / w;
   return out;
+}
+
+ZonalCoefficients integrateIndirect(const SkinProfile& profile, SkinConvention convention,
+                                    double radiusMm, const QuadratureOptions& options) {
+  return integrateIndirectRing(profile, convention, clampRadius(radiusMm), options);
 }
 
 }  // namespace glim::cook::skin

@@ -27,7 +27,13 @@ double clampRadius(double radiusMm);
 double radiusFromCurvature(double curvature);
 double curvatureFromRadius(double radiusMm);
 
-// D(theta, r) per channel, with cos(theta) = N.L in [-1, 1] (clamped).
+// D(theta, r) per channel at any ring radius r > 0 mm (no clamping; r <= 0 or
+// NaN gives the r -> infinity limit, the clamped cosine). cos(theta) = N.L in
+// [-1, 1] (clamped).
+glm::dvec3 integrateDirectRing(const SkinProfile& profile, SkinConvention convention, double ndotl,
+                               double radiusMm, const QuadratureOptions& options = {});
+
+// D(theta, r) per channel with r clamped to [2, 16] mm, the LUTs' range.
 glm::dvec3 integrateDirect(const SkinProfile& profile, SkinConvention convention, double ndotl,
                            double radiusMm, const QuadratureOptions& options = {});
 
@@ -36,8 +42,13 @@ struct ZonalCoefficients {
   glm::dvec3 zh1{0.0};  // multiplies (L1 vector . n)
 };
 
+// The same at any r > 0 (no clamping).
+ZonalCoefficients integrateIndirectRing(const SkinProfile& profile, SkinConvention convention,
+                                        double radiusMm, const QuadratureOptions& options = {});
+
 // ZH_l(r) = 2 pi c_l Int_0^pi D(theta, r) P_l(cos theta) sin theta d theta, c_0 = Y0,
 // c_1 = 0.488603: Lambert gives 0.886227 / 1.023327.
+// r is clamped to [2, 16] mm.
 ZonalCoefficients integrateIndirect(const SkinProfile& profile, SkinConvention convention,
                                     double radiusMm, const QuadratureOptions& options = {});
 

@@ -66,6 +66,17 @@ void integrateInterval(const RgbIntegrand& f, double a, double b, double toleran
 
 }  // namespace
 
+std::vector<double> gradedBreakpoints(double at, double extent, int levels) {
+  std::vector<double> out{at};
+  double step = extent;
+  for (int k = 1; k <= levels; ++k) {
+    step *= 0.5;
+    out.push_back(at - step);
+    out.push_back(at + step);
+  }
+  return out;
+}
+
 QuadratureResult integrateAdaptive(const RgbIntegrand& f, double a, double b,
                                    std::vector<double> breakpoints,
                                    const QuadratureOptions& options) {

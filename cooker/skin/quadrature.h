@@ -26,7 +26,14 @@ struct QuadratureResult {
 using RgbIntegrand = std::function<glm::dvec3(double)>;
 
 // Integrates f over [a, b]; breakpoints inside (a, b) split the domain first
-// (points outside or unsorted are handled).
+// (points outside or unsorted are handled). Like any sampling rule, a feature
+// much narrower than the interval it sits in can fall between the nodes and
+// be missed entirely: grade the breakpoints towards known peaks.
+//
+// Breakpoints at `at` +- `extent` * 2^-k, k = 1..levels: intervals that shrink
+// geometrically towards a peak at `at`, so a peak of any width down to
+// extent * 2^-levels is sampled (levels = 24 costs ~50 intervals).
+std::vector<double> gradedBreakpoints(double at, double extent, int levels);
 QuadratureResult integrateAdaptive(const RgbIntegrand& f, double a, double b,
                                    std::vector<double> breakpoints = {},
                                    const QuadratureOptions& options = {});

@@ -29,7 +29,7 @@ int usage(const char* why) {
 
 std::string row(const char* term, const char* fit, const ChannelError& e) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "| %-6s | %-4s | %.4f | %.4f | %.4f | %.5f | %.5f | %.5f |\n",
+  std::snprintf(buf, sizeof buf, "| %-6s | %-4s | %.5f | %.5f | %.5f | %.5f | %.5f | %.5f |\n",
                 term, fit, e.max.x, e.max.y, e.max.z, e.mean.x, e.mean.y, e.mean.z);
   return buf;
 }

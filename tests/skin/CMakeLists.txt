@@ -1,0 +1,12 @@
+# Skin: LUT properties, hand fit vs DESIGN.md, automatic fit, GLSL op counts, mesh curvature.
+glim_add_test(test_skin_lut test_skin_lut.cpp)
+target_link_libraries(test_skin_lut PRIVATE glim_skin PkgConfig::OIIO)
+
+glim_add_test(test_skin_fit test_skin_fit.cpp)
+target_link_libraries(test_skin_fit PRIVATE glim_skin)
+if(GLSLANG_VALIDATOR)
+  target_compile_definitions(test_skin_fit PRIVATE GLIM_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
+endif()
+
+glim_add_test(test_skin_curvature test_skin_curvature.cpp)
+target_link_libraries(test_skin_curvature PRIVATE glim_skin)
