@@ -124,9 +124,9 @@ class CourtyardBuilder {
 }  // namespace
 
 float skinSphereRadiusMetres(float curvature) {
-  const float inverseRadiusCm = curvature * (1.0f / kSkinRadiusMinCm - 1.0f / kSkinRadiusMaxCm) +
-                                1.0f / kSkinRadiusMaxCm;
-  return 0.01f / inverseRadiusCm;
+  const float inverseRadiusUnits = curvature * (1.0f / kSkinRadiusMinUnits - 1.0f / kSkinRadiusMaxUnits) +
+                                   1.0f / kSkinRadiusMaxUnits;
+  return kSkinCurvatureScale / (1000.0f * inverseRadiusUnits);  // inverts 1/r = |H| * k / 1000
 }
 
 SampleScene buildCourtyard() {

@@ -10,13 +10,16 @@
 
 namespace glim::sample {
 
-// Skin curvature mapping. The pre-integrated skin model works in centimetres:
-// its ring radius r spans [2, 16] cm, curvature 1/r, and the seed's shader
-// maps curvature c in [0,1] to 1/r = c * (1/2 - 1/16) + 1/16. A world-space
-// curvature in 1/m times curvatureScale gives 1/cm, hence 0.01.
-inline constexpr float kSkinCurvatureScale = 0.01f;
-inline constexpr float kSkinRadiusMinCm = 2.0f;
-inline constexpr float kSkinRadiusMaxCm = 16.0f;
+// Skin curvature mapping. The pre-integrated skin model covers ring radii r
+// in [2, 16] of its units (mm in the d'Eon profile), and the seed's shader
+// maps curvature c in [0,1] to 1/r = c * (1/2 - 1/16) + 1/16. The cooker
+// (cooker/skin/mesh_curvature.h) turns a mesh's mean curvature |H| in 1/m
+// into 1/r in the model's units as |H| * curvatureScale / 1000. The skin
+// spheres are 2-16 cm, large enough to see from a camera, so curvatureScale
+// is 10: one unit of the skin model is a world centimetre in this level.
+inline constexpr float kSkinCurvatureScale = 10.0f;
+inline constexpr float kSkinRadiusMinUnits = 2.0f;
+inline constexpr float kSkinRadiusMaxUnits = 16.0f;
 
 // The skin spheres sit at c = 1, 0.75, 0.5, 0.25, 0: both ends and the middle
 // of the curvature range, i.e. radii 2, 2.56, 3.56, 5.82 and 16 cm.

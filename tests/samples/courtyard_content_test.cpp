@@ -179,7 +179,8 @@ TEST_F(CourtyardContent, SkinSpheresSpanTheCurvatureRange) {
     }
   }
   ASSERT_FALSE(skinMaterials.empty());
-  // The seed's mapping: curvature c in [0,1] <-> 1/r = c * (1/2 - 1/16) + 1/16, r in skin units.
+  // The cooker's mapping (cooker/skin/mesh_curvature.h): 1/r = |H| * curvatureScale / 1000 in
+  // skin units, and the seed's c in [0,1] <-> 1/r = c * (1/2 - 1/16) + 1/16.
   std::vector<float> c;
   for (const tinygltf::Node& n : model->nodes) {
     if (n.mesh < 0) continue;
@@ -188,7 +189,7 @@ TEST_F(CourtyardContent, SkinSpheresSpanTheCurvatureRange) {
     if (skin == skinMaterials.end()) continue;
     const tinygltf::Accessor& a = model->accessors[static_cast<size_t>(p.attributes.at("POSITION"))];
     const float radiusMetres = static_cast<float>(a.maxValues[1] - a.minValues[1]) * 0.5f;
-    const float curvatureUnits = skin->second / radiusMetres;  // world curvature 1/r times the scale
+    const float curvatureUnits = skin->second / (1000.0f * radiusMetres);
     c.push_back((curvatureUnits - 1.0f / 16.0f) / (0.5f - 1.0f / 16.0f));
   }
   ASSERT_GE(c.size(), 3u);

@@ -95,7 +95,7 @@ TEST(SphereMesh, VerticesLieOnTheSphereAndWindOutward) {
 TEST(Courtyard, SkinRadiiHitTheEndsAndMiddleOfTheCurvatureRange) {
   EXPECT_NEAR(skinSphereRadiusMetres(1.0f), 0.02f, 1e-6f);
   EXPECT_NEAR(skinSphereRadiusMetres(0.0f), 0.16f, 1e-6f);
-  EXPECT_NEAR(skinSphereRadiusMetres(0.5f), 0.01f / 0.28125f, 1e-6f);
+  EXPECT_NEAR(skinSphereRadiusMetres(0.5f), 0.01f / 0.28125f, 1e-6f);  // 1/r = 0.28125 per cm
 }
 
 TEST(Courtyard, BuildsTheSameSceneEveryTime) {
