@@ -38,6 +38,11 @@ struct Sh1Rgb {
     for (int i = 0; i < 4; ++i) c[i] += o.c[i];
     return *this;
   }
+  Sh1Rgb operator*(float s) const {
+    Sh1Rgb r = *this;
+    for (auto& v : r.c) v *= s;
+    return r;
+  }
 };
 
 // Radiance reconstructed in direction d (may be negative: L1 rings).

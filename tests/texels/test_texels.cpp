@@ -1,0 +1,154 @@
+// Texel rasterisation, conservative border texels, back-face invalidation, dilation.
+#include <gtest/gtest.h>
+
+#include "cooker/capture/embree_capture.h"
+#include "cooker/texels/texels.h"
+
+namespace {
+
+using namespace glim::cook;
+
+void addQuad(Scene& s, float w, float h, glm::vec3 at, std::vector<glm::vec2> uv1 = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+  Primitive p;
+  p.positions = {{0, 0, 0}, {w, 0, 0}, {w, 0, h}, {0, 0, h}};
+  p.normals.assign(4, {0, 1, 0});
+  p.uv1 = std::move(uv1);
+  p.indices = {0, 2, 1, 0, 3, 2};
+  Mesh m;
+  m.primitives.push_back(p);
+  s.meshes.push_back(m);
+  Instance inst;
+  inst.mesh = int(s.meshes.size() - 1);
+  inst.transform[3] = glm::vec4(at, 1.0f);
+  inst.lightmapped = true;
+  s.instances.push_back(inst);
+}
+
+// A closed box with outward faces, not lightmapped (an occluder).
+void addSolidBox(Scene& s, glm::vec3 lo, glm::vec3 hi) {
+  Primitive p;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) p.positions.push_back({x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z});
+  p.indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  Mesh m;
+  m.primitives.push_back(p);
+  s.meshes.push_back(m);
+  Instance inst;
+  inst.mesh = int(s.meshes.size() - 1);
+  s.instances.push_back(inst);
+}
+
+TEST(Texels, AQuadFillsItsRectangleWithExactPositions) {
+  Scene s;
+  addQuad(s, 8, 8, {10, 1, 0});
+  AtlasOptions o;
+  o.texelsPerMeter = 2;  // 16 × 16 texels
+  auto atlas = packAtlas(s, o);
+  ASSERT_TRUE(atlas.ok());
+  TexelSet set = rasterizeTexels(s, *atlas);
+  const AtlasEntry& e = atlas->entries[0];
+  ASSERT_EQ(e.width, 16);
+  TexelStats st = set.stats();
+  EXPECT_EQ(st.covered, 256u);
+  EXPECT_EQ(st.conservative, 0u) << "a chart that fills its rectangle has no partial texels";
+  const TexelPage& page = set.pages[0];
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const LightmapTexel& t = page.texels[size_t(e.y + j) * size_t(page.size) + size_t(e.x + i)];
+      ASSERT_EQ(t.state, TexelState::Covered);
+      EXPECT_NEAR(t.position.x, 10.0f + (i + 0.5f) * 0.5f, 1e-4f);
+      EXPECT_NEAR(t.position.y, 1.0f, 1e-5f);
+      EXPECT_NEAR(t.position.z, (j + 0.5f) * 0.5f, 1e-4f);
+      EXPECT_NEAR(t.normal.y, 1.0f, 1e-6f);
+      EXPECT_NEAR(t.geometricNormal.y, 1.0f, 1e-6f);
+    }
+}
+
+TEST(Texels, BorderTexelsGetTheNearestPointOnTheTriangle) {
+  Scene s;
+  // A diagonal chart: the triangle covers half of the UV square, so texels along the
+  // hypotenuse overlap it with their centres outside.
+  Primitive p;
+  p.positions = {{0, 0, 0}, {4, 0, 0}, {0, 0, 4}};
+  p.uv1 = {{0, 0}, {1, 0}, {0, 1}};
+  p.indices = {0, 2, 1};
+  Mesh m;
+  m.primitives.push_back(p);
+  s.meshes.push_back(m);
+  Instance inst;
+  inst.mesh = 0;
+  inst.lightmapped = true;
+  s.instances.push_back(inst);
+  AtlasOptions o;
+  o.texelsPerMeter = 4;
+  auto atlas = packAtlas(s, o);
+  ASSERT_TRUE(atlas.ok());
+  TexelSet set = rasterizeTexels(s, *atlas);
+  TexelStats st = set.stats();
+  EXPECT_GT(st.conservative, 0u);
+  EXPECT_GT(st.covered, st.conservative);
+  for (const LightmapTexel& t : set.pages[0].texels) {
+    if (t.state != TexelState::Conservative) continue;
+    // On the triangle: x, z >= 0 and x + z <= 4 (within float rounding).
+    EXPECT_GE(t.position.x, -1e-4f);
+    EXPECT_GE(t.position.z, -1e-4f);
+    EXPECT_LE(t.position.x + t.position.z, 4.0f + 1e-4f);
+  }
+}
+
+TEST(Texels, TwoInstancesNeverShareATexel) {
+  Scene s;
+  addQuad(s, 3, 5, {0, 0, 0});
+  addQuad(s, 4, 4, {10, 0, 0});
+  auto atlas = packAtlas(s, {});
+  ASSERT_TRUE(atlas.ok());
+  TexelSet set = rasterizeTexels(s, *atlas);
+  for (const AtlasEntry& e : atlas->entries)
+    for (int y = 0; y < set.pages[0].size; ++y)
+      for (int x = 0; x < set.pages[0].size; ++x) {
+        const LightmapTexel& t = set.pages[size_t(e.page)].texels[size_t(y) * size_t(set.pages[0].size) + size_t(x)];
+        bool insideRect = x >= e.x && x < e.x + e.width && y >= e.y && y < e.y + e.height;
+        if (t.instance == e.instance) {
+          EXPECT_TRUE(insideRect);
+        }
+      }
+}
+
+TEST(Texels, TexelsUnderSolidGeometryAreInvalidAndDilationFillsThem) {
+  Scene s;
+  addQuad(s, 8, 8, {0, 0, 0});
+  addSolidBox(s, {2, -1, 2}, {4, 2, 4});  // a block standing through the floor
+  AtlasOptions o;
+  o.texelsPerMeter = 4;
+  auto atlas = packAtlas(s, o);
+  ASSERT_TRUE(atlas.ok());
+  TexelSet set = rasterizeTexels(s, *atlas);
+  auto capture = makeEmbreeCapture(s);
+  ASSERT_TRUE(capture.ok());
+  size_t marked = invalidateBackFacingTexels(set, **capture, {});
+  // The block covers 2×2 m = 64 texels at 4 texels/m.
+  EXPECT_EQ(marked, 64u);
+  for (const LightmapTexel& t : set.pages[0].texels) {
+    if (t.instance < 0) continue;
+    bool under = t.position.x > 2 && t.position.x < 4 && t.position.z > 2 && t.position.z < 4;
+    EXPECT_EQ(t.state == TexelState::Invalid, under) << t.position.x << "," << t.position.z;
+  }
+  // Dilation: a value field of 1 on valid texels spreads into the invalid ones.
+  const int size = set.pages[0].size;
+  std::vector<glm::vec3> value(set.pages[0].texels.size(), glm::vec3(0.0f));
+  std::vector<uint8_t> valid(value.size(), 0);
+  for (size_t i = 0; i < value.size(); ++i)
+    if (set.pages[0].texels[i].valid()) {
+      value[i] = glm::vec3(1.0f);
+      valid[i] = 1;
+    }
+  dilate(value, valid, size, 8);
+  for (size_t i = 0; i < value.size(); ++i)
+    if (set.pages[0].texels[i].state == TexelState::Invalid) {
+      EXPECT_EQ(valid[i], 1);
+      EXPECT_NEAR(value[i].x, 1.0f, 1e-6f);
+    }
+}
+
+}  // namespace
