@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace glim::cook::skin {
@@ -18,17 +19,22 @@ glm::dvec3 ringProfile(const SkinProfile& profile, SkinConvention convention, do
   return evalProfile(profile, convention, 2.0 * radiusMm * std::abs(std::sin(0.5 * x)));
 }
 
-// The profile peaks at x = 0 with a width down to ~0.08 mm / r (the thinnest
-// Gaussian): breakpoints graded towards 0 make sure the nodes find it.
-std::vector<double> peakBreakpoints(double halfAngle) {
-  return gradedBreakpoints(0.0, halfAngle, 30);
+// The profile peaks at x = 0 with an angular width of sqrt(v_min) / r (the
+// thinnest Gaussian): breakpoints graded towards 0 down to a quarter of that
+// make sure the nodes find it.
+std::vector<double> peakBreakpoints(const SkinProfile& profile, double radiusMm, double halfAngle) {
+  double vMin = std::numeric_limits<double>::infinity();
+  for (const SkinGaussian& g : profile.gaussians) vMin = std::min(vMin, g.variance);
+  const double finest = 0.25 * std::sqrt(std::isfinite(vMin) ? vMin : 1.0) / radiusMm;
+  const int levels = std::clamp(int(std::ceil(std::log2(halfAngle / finest))), 1, 40);
+  return gradedBreakpoints(0.0, halfAngle, levels);
 }
 
 glm::dvec3 ringWeight(const SkinProfile& profile, SkinConvention convention, double radiusMm,
                       const QuadratureOptions& options) {
   const double h = ringHalfAngle(convention);
   auto f = [&](double x) { return ringProfile(profile, convention, radiusMm, x); };
-  return 2.0 * integrateAdaptive(f, 0.0, h, peakBreakpoints(h), options).value;  // R is even in x
+  return 2.0 * integrateAdaptive(f, 0.0, h, peakBreakpoints(profile, radiusMm, h), options).value;  // R is even in x
 }
 
 // Int_0^pi max(0, cos(theta + x)) g_l(theta) d theta in closed form, with
@@ -76,7 +82,7 @@ glm::dvec3 integrateDirectRing(const SkinProfile& profile, SkinConvention conven
     return light * ringProfile(profile, convention, r, x);
   };
   // Breakpoints: the profile's peak and every kink of the clamped cosine.
-  std::vector<double> breaks = peakBreakpoints(h);
+  std::vector<double> breaks = peakBreakpoints(profile, r, h);
   breaks.insert(breaks.end(), {0.5 * kPi - theta, -0.5 * kPi - theta, 1.5 * kPi - theta,
                                -1.5 * kPi - theta});
   const glm::dvec3 lit = integrateAdaptive(f, -h, h, breaks, options).value;
@@ -103,7 +109,7 @@ ZonalCoefficients integrateIndirectRing(const SkinProfile& profile, SkinConventi
   auto moment1 = [&](double x) {
     return clampedCosineMoment(1, x) * ringProfile(profile, convention, r, x);
   };
-  std::vector<double> breaks = peakBreakpoints(h);
+  std::vector<double> breaks = peakBreakpoints(profile, r, h);
   breaks.insert(breaks.end(), {-0.5 * kPi, 0.5 * kPi});
   const glm::dvec3 w = ringWeight(profile, convention, r, options);
   ZonalCoefficients out;
