@@ -6,6 +6,9 @@
 #include <string>
 
 #include "cooker/pack/mip_chain.h"
+#if GLIM_PACK_HAS_SKIN
+#include "cooker/skin/mesh_curvature.h"
+#endif
 #include "cooker/pack/split_primitive.h"
 #include "cooker/pack/target_profile.h"
 
@@ -146,7 +149,8 @@ class ScenePacker {
         }
         const uint32_t material =
             p.material >= 0 && static_cast<size_t>(p.material) < scene_.materials.size() ? static_cast<uint32_t>(p.material) : kNone;
-        std::vector<cook::Primitive> parts{p};
+        const std::vector<float> curvature = skinCurvature(p, pwhat);
+        std::vector<PrimitivePart> parts;
         if (!profile_.indices32 && p.positions.size() > kMaxVertices16) {
           if (!opts_.splitLargePrimitives) {
             return makeError(pwhat + ": " + str(p.positions.size()) + " vertices exceed the " + str(kMaxVertices16) +
@@ -156,10 +160,17 @@ class ScenePacker {
           parts = splitPrimitive(p, kMaxVertices16);
           warn(pwhat + ": " + str(p.positions.size()) + " vertices split into " + str(parts.size()) +
                " parts for 16-bit indices");
+        } else {
+          parts.push_back(PrimitivePart{p, {}});
         }
         for (const auto& part : parts) {
-          for (const auto& v : part.positions) bounds.extend(v);
-          m.primitives.push_back(quantisePrimitive(part, material, q));
+          for (const auto& v : part.primitive.positions) bounds.extend(v);
+          std::vector<float> partCurvature = curvature;
+          if (!curvature.empty() && !part.sourceVertex.empty()) {
+            partCurvature.clear();
+            for (uint32_t sv : part.sourceVertex) partCurvature.push_back(curvature[sv]);
+          }
+          m.primitives.push_back(quantisePrimitive(part.primitive, material, q, partCurvature));
         }
       }
       if (m.primitives.empty()) {
@@ -171,6 +182,22 @@ class ScenePacker {
       meshOf_[i] = static_cast<uint32_t>(level_.meshes.size());
       level_.meshes.push_back(std::move(m));
     }
+    return {};
+  }
+
+  // The skin curvature attribute, for primitives whose material is skin; computed
+  // on the whole primitive before any split so the estimate sees no cut.
+  std::vector<float> skinCurvature(const cook::Primitive& p, const std::string& what) {
+    if (p.material < 0 || static_cast<size_t>(p.material) >= scene_.materials.size()) return {};
+    const auto& skin = scene_.materials[static_cast<size_t>(p.material)].skin;
+    if (!skin) return {};
+#if GLIM_PACK_HAS_SKIN
+    auto c = cook::skin::computeSkinCurvature(p, *skin, what);
+    if (c) return std::move(*c);
+    warn(what + ": no skin curvature: " + c.message());
+#else
+    warn(what + ": no skin curvature: this build has no cooker/skin");
+#endif
     return {};
   }
 

@@ -42,7 +42,8 @@ bool quantiseUvs(const std::vector<glm::vec2>& uv, float bound, std::array<float
 
 }  // namespace
 
-Primitive quantisePrimitive(const cook::Primitive& src, uint32_t material, const QuantiseOptions& opts) {
+Primitive quantisePrimitive(const cook::Primitive& src, uint32_t material, const QuantiseOptions& opts,
+                            const std::vector<float>& curvature) {
   Primitive p;
   const size_t n = src.positions.size();
   p.vertexCount = static_cast<uint32_t>(n);
@@ -88,6 +89,10 @@ Primitive quantisePrimitive(const cook::Primitive& src, uint32_t material, const
   if (src.uv1.size() == n) {
     p.flags |= kPrimHasUv1;
     if (quantiseUvs(src.uv1, opts.uv1ErrorBound, p.uv1Origin, p.uv1Extent, p.uv1)) p.flags |= kPrimFloatUv1;
+  }
+  if (curvature.size() == n) {
+    p.flags |= kPrimHasCurvature;
+    for (float c : curvature) p.curvature.push_back(math::encodeUnorm8(c));
   }
   if (n <= kMaxVertices16 || !opts.allowIndices32) {
     p.indices16.assign(src.indices.begin(), src.indices.end());

@@ -19,8 +19,12 @@ struct QuantiseOptions {
   bool allowIndices32 = true;
 };
 
-// The primitive must have at least one triangle and streams of matching lengths.
-format::Primitive quantisePrimitive(const cook::Primitive& p, uint32_t material, const QuantiseOptions& opts);
+// The primitive must have at least one triangle, in-range indices, and (when
+// !allowIndices32) at most kMaxVertices16 vertices; streams whose length differs
+// from the position count are left out. `curvature` (skin parameter c in [0,1]
+// per vertex) may be empty.
+format::Primitive quantisePrimitive(const cook::Primitive& p, uint32_t material, const QuantiseOptions& opts,
+                                    const std::vector<float>& curvature = {});
 
 // Float positions back from a quantised primitive (for tests and tools).
 std::vector<float> decodePositions(const format::Primitive& p);  // xyz per vertex

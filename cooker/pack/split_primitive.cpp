@@ -23,12 +23,16 @@ cook::Primitive emptyLike(const cook::Primitive& p) {
 
 }  // namespace
 
-std::vector<cook::Primitive> splitPrimitive(const cook::Primitive& p, uint32_t maxVertices) {
-  if (p.positions.size() <= maxVertices) return {p};
-  std::vector<cook::Primitive> parts;
+std::vector<PrimitivePart> splitPrimitive(const cook::Primitive& p, uint32_t maxVertices) {
+  if (p.positions.size() <= maxVertices) {
+    PrimitivePart whole{p, std::vector<uint32_t>(p.positions.size())};
+    for (size_t i = 0; i < whole.sourceVertex.size(); ++i) whole.sourceVertex[i] = static_cast<uint32_t>(i);
+    return {whole};
+  }
+  std::vector<PrimitivePart> parts;
   std::vector<uint32_t> local(p.positions.size(), 0);  // local index + 1 within the current part
   std::vector<uint32_t> stamp(p.positions.size(), 0);  // part number + 1 that `local` belongs to
-  cook::Primitive cur = emptyLike(p);
+  PrimitivePart cur{emptyLike(p), {}};
   uint32_t part = 1;
   for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
     // Distinct vertices of this triangle not yet in the current part.
@@ -40,22 +44,23 @@ std::vector<cook::Primitive> splitPrimitive(const cook::Primitive& p, uint32_t m
       for (uint32_t j = 0; j < freshCount; ++j) seen = seen || fresh[j] == v;
       if (!seen) fresh[freshCount++] = v;
     }
-    if (cur.positions.size() + freshCount > maxVertices) {
+    if (cur.primitive.positions.size() + freshCount > maxVertices) {
       parts.push_back(std::move(cur));
-      cur = emptyLike(p);
+      cur = PrimitivePart{emptyLike(p), {}};
       ++part;
     }
     for (size_t k = 0; k < 3; ++k) {
       const uint32_t v = p.indices[t + k];
       if (stamp[v] != part) {
         stamp[v] = part;
-        local[v] = static_cast<uint32_t>(cur.positions.size());
-        copyVertex(p, v, cur);
+        local[v] = static_cast<uint32_t>(cur.primitive.positions.size());
+        copyVertex(p, v, cur.primitive);
+        cur.sourceVertex.push_back(v);
       }
-      cur.indices.push_back(local[v]);
+      cur.primitive.indices.push_back(local[v]);
     }
   }
-  if (!cur.indices.empty()) parts.push_back(std::move(cur));
+  if (!cur.primitive.indices.empty()) parts.push_back(std::move(cur));
   return parts;
 }
 

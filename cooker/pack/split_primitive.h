@@ -11,8 +11,13 @@
 
 namespace glim::pack {
 
+struct PrimitivePart {
+  cook::Primitive primitive;
+  std::vector<uint32_t> sourceVertex;  // per part vertex: its index in the input, to carry extra attributes
+};
+
 // Parts of at most maxVertices vertices each (maxVertices >= 3); the input
-// itself when it already fits.
-std::vector<cook::Primitive> splitPrimitive(const cook::Primitive& p, uint32_t maxVertices);
+// itself when it already fits. Indices must be in range (packScene checks).
+std::vector<PrimitivePart> splitPrimitive(const cook::Primitive& p, uint32_t maxVertices);
 
 }  // namespace glim::pack

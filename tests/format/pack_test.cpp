@@ -133,11 +133,13 @@ TEST(FormatPack, SplitKeepsEveryTriangleExactly) {
   const auto parts = pack::splitPrimitive(prim, 300);
   ASSERT_GT(parts.size(), 5u);
   size_t t = 0;
-  for (const auto& part : parts) {
+  for (const auto& [part, source] : parts) {
     EXPECT_LE(part.positions.size(), 300u);
+    ASSERT_EQ(source.size(), part.positions.size());
     for (size_t k = 0; k < part.indices.size(); ++k, ++t) {
       ASSERT_EQ(part.positions[part.indices[k]], prim.positions[prim.indices[t]]);
       ASSERT_EQ(part.uv1[part.indices[k]], prim.uv1[prim.indices[t]]);
+      ASSERT_EQ(source[part.indices[k]], prim.indices[t]);
     }
   }
   EXPECT_EQ(t, prim.indices.size());
@@ -223,6 +225,46 @@ TEST(FormatPack, MaterialsTexturesCamerasSunAndMeta) {
   EXPECT_TRUE(warned);
   auto bytes = pack::encodeLevel(*level);
   ASSERT_TRUE(bytes.ok()) << bytes.message();
+}
+
+TEST(FormatPack, SkinMaterialGetsCurvatureStream) {
+  // A sphere of radius 0.1 m: mean curvature 10/m; with curvatureScale 20 the
+  // skin parameter is c = (10 * 20 / 1000 - 1/16) / (1/2 - 1/16) = 0.314.
+  cook::Primitive sphere;
+  const int rings = 24, segments = 48;
+  for (int r = 0; r <= rings; ++r) {
+    for (int s = 0; s <= segments; ++s) {
+      const float th = 3.14159265f * static_cast<float>(r) / rings, ph = 6.2831853f * static_cast<float>(s) / segments;
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      sphere.positions.push_back(0.1f * n);
+      sphere.normals.push_back(n);
+    }
+  }
+  for (int r = 0; r < rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      const auto i = static_cast<uint32_t>(r * (segments + 1) + s), j = i + segments + 1;
+      if (r > 0) sphere.indices.insert(sphere.indices.end(), {i, i + 1, j});
+      if (r < rings - 1) sphere.indices.insert(sphere.indices.end(), {i + 1, j + 1, j});
+    }
+  }
+  cook::Scene scene = sceneWith(sphere);
+  cook::Material skin;
+  skin.name = "skin";
+  skin.skin = cook::SkinParams{20.0f};
+  scene.materials.push_back(skin);
+  scene.meshes[0].primitives[0].material = 0;
+  auto level = pack::packScene(scene, {});
+  ASSERT_TRUE(level.ok()) << level.message();
+  for (const auto& [k, v] : level->meta.entries) {
+    if (v.find("this build has no cooker/skin") != std::string::npos) GTEST_SKIP() << v;
+  }
+  const Primitive& p = level->meshes[0].primitives[0];
+  ASSERT_TRUE(p.flags & kPrimHasCurvature);
+  ASSERT_EQ(p.curvature.size(), p.vertexCount);
+  double mean = 0.0;
+  for (uint8_t c : p.curvature) mean += c / 255.0;
+  mean /= p.vertexCount;
+  EXPECT_NEAR(mean, 0.314, 0.03);
 }
 
 TEST(FormatPack, BadIndicesAreAnErrorNotACrash) {
