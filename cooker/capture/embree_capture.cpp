@@ -60,6 +60,8 @@ class EmbreeCapture final : public RadianceCapture {
     // must not depend on how many cores the machine has.
     device_ = rtcNewDevice("threads=1,set_affinity=0");
     if (!device_) return makeError("Embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+    if (rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_RAY_MASK_SUPPORTED) == 0)
+      return makeError("Embree: this build lacks ray masks, which keep shape lights from casting shadows");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
@@ -119,26 +121,9 @@ class EmbreeCapture final : public RadianceCapture {
     result.backFaceFraction.assign(points.size(), 0.0f);
     std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
 
-    unsigned threads = options.threads > 0 ? unsigned(options.threads) : std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, points.size())));
-    std::atomic<size_t> next{0};
-    constexpr size_t kChunk = 16;
-    auto worker = [&]() {
-      for (;;) {
-        size_t begin = next.fetch_add(kChunk);
-        if (begin >= points.size()) return;
-        size_t end = std::min(points.size(), begin + kChunk);
-        for (size_t i = begin; i < end; ++i)
-          capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i]);
-      }
-    };
-    if (threads <= 1) {
-      worker();
-    } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-      for (auto& t : pool) t.join();
-    }
+    parallelFor(points.size(), options.threads, [&](size_t i) {
+      capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i]);
+    });
     for (size_t i = 0; i < points.size(); ++i) {
       result.stats.rays += rays[i];
       result.stats.backFaceHits += back[i];
@@ -148,7 +133,53 @@ class EmbreeCapture final : public RadianceCapture {
     return result;
   }
 
+  std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int threadCount) const override {
+    std::vector<uint8_t> out(rays.size(), 0);
+    parallelFor(rays.size(), threadCount, [&](size_t i) {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.filter = nullptr;
+      RTCRay ray;
+      const ShadowRay& r = rays[i];
+      ray.org_x = r.origin.x; ray.org_y = r.origin.y; ray.org_z = r.origin.z;
+      ray.dir_x = r.direction.x; ray.dir_y = r.direction.y; ray.dir_z = r.direction.z;
+      ray.tnear = 0.0f;
+      ray.tfar = r.maxDistance;
+      ray.mask = kOccluderMask;
+      ray.flags = 0;
+      ray.time = 0.0f;
+      rtcOccluded1(scene_, &context, &ray);
+      out[i] = ray.tfar < 0.0f ? 1 : 0;
+    });
+    return out;
+  }
+
  private:
+  static constexpr unsigned kOccluderMask = 1u;   // meshes
+  static constexpr unsigned kEmitterMask = 2u;    // shape lights
+
+  template <class Fn>
+  static void parallelFor(size_t count, int threadCount, const Fn& fn) {
+    unsigned threads = threadCount > 0 ? unsigned(threadCount) : std::max(1u, std::thread::hardware_concurrency());
+    threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, count / 64)));
+    std::atomic<size_t> next{0};
+    auto worker = [&]() {
+      for (;;) {
+        size_t begin = next.fetch_add(256);
+        if (begin >= count) return;
+        size_t end = std::min(count, begin + 256);
+        for (size_t i = begin; i < end; ++i) fn(i);
+      }
+    };
+    if (threads <= 1) {
+      worker();
+      return;
+    }
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+
   void addTriangles(GeometryInfo g) {
     g.positions.push_back(0.0f);  // Embree reads vertex buffers 16 bytes at a time
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -168,6 +199,7 @@ class EmbreeCapture final : public RadianceCapture {
   }
 
   void attach(RTCGeometry geom, GeometryInfo g) {
+    rtcSetGeometryMask(geom, g.kind == SurfaceHit::Kind::ShapeLight ? kEmitterMask : kOccluderMask);
     geometries_.push_back(std::make_unique<GeometryInfo>(std::move(g)));  // stable buffer addresses
     rtcCommitGeometry(geom);
     unsigned id = rtcAttachGeometry(scene_, geom);

@@ -60,11 +60,20 @@ struct CaptureResult {
   CaptureStats stats;
 };
 
+// A segment test for direct light: is anything between origin and origin + direction·maxDistance?
+struct ShadowRay {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // unit
+  float maxDistance = 1e30f;
+};
+
 class RadianceCapture {
  public:
   virtual ~RadianceCapture() = default;
   virtual CaptureResult capture(const std::vector<CapturePoint>& points, const RadianceFn& radiance,
                                 const CaptureOptions& options) const = 0;
+  // One byte per ray: 1 = blocked. Shape lights never block (they are emitters, not geometry).
+  virtual std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int threads) const = 0;
 };
 
 }  // namespace glim::cook

@@ -147,6 +147,7 @@ TexelSet rasterizeTexels(const Scene& scene, const AtlasLayout& atlas) {
             tx.instance = e.instance;
             tx.primitive = int(pi);
             tx.triangle = uint32_t(t / 3);
+            tx.barycentric = glm::vec3(bary);
             tx.state = inside ? TexelState::Covered : TexelState::Conservative;
           }
         }

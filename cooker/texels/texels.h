@@ -28,6 +28,7 @@ struct LightmapTexel {
   int instance = -1;
   int primitive = -1;
   uint32_t triangle = 0;
+  glm::vec3 barycentric{0.0f};      // of the triangle's three vertices, at this texel's point
   TexelState state = TexelState::Empty;
   bool valid() const { return state == TexelState::Covered || state == TexelState::Conservative; }
 };

@@ -1,0 +1,290 @@
+#include "cooker/radiosity/radiosity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cooker/radiosity/direct_light.h"
+#include "cooker/radiosity/sky.h"
+#include "cooker/radiosity/surface_material.h"
+#include "runtime/math/color.h"
+
+namespace glim::cook {
+
+namespace {
+
+constexpr float kInvPi = 0.318309886183790672f;
+
+// The bake points: valid lightmap texels, then vertices of static meshes without a lightmap.
+struct BakePoints {
+  std::vector<CapturePoint> points;
+  std::vector<glm::vec3> normals;      // where irradiance is evaluated (shading normal)
+  std::vector<SurfaceMaterial> materials;
+  // Texel points: (page, texel) of point i < texelCount.
+  std::vector<std::pair<int, size_t>> texelOf;
+  size_t texelCount = 0;
+  // Vertex points: vertexBase[instance][primitive] = index of its vertex 0 in `points`, or -1.
+  std::vector<std::vector<long>> vertexBase;
+};
+
+BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels) {
+  BakePoints b;
+  for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
+    const TexelPage& page = texels.pages[pg];
+    for (size_t i = 0; i < page.texels.size(); ++i) {
+      const LightmapTexel& t = page.texels[i];
+      if (!t.valid()) continue;
+      b.points.push_back({t.position, t.geometricNormal, false});
+      b.normals.push_back(t.normal);
+      const Instance& inst = scene.instances[size_t(t.instance)];
+      b.materials.push_back(surfaceMaterialAt(scene, inst.mesh, t.primitive, t.triangle, t.barycentric));
+      b.texelOf.emplace_back(int(pg), i);
+    }
+  }
+  b.texelCount = b.points.size();
+  b.vertexBase.resize(scene.instances.size());
+  for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
+    const Instance& inst = scene.instances[ii];
+    if (inst.dynamic || inst.mesh < 0 || atlas.entryOfInstance[ii] >= 0) continue;
+    const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+    glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(inst.transform)));
+    b.vertexBase[ii].assign(mesh.primitives.size(), -1);
+    for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+      const Primitive& prim = mesh.primitives[pi];
+      // Vertex normals: the file's, or area-weighted face normals.
+      std::vector<glm::vec3> n(prim.positions.size(), glm::vec3(0.0f));
+      if (prim.normals.size() == prim.positions.size()) {
+        n = prim.normals;
+      } else {
+        for (size_t t = 0; t + 2 < prim.indices.size(); t += 3) {
+          const glm::vec3 &a = prim.positions[prim.indices[t]], &c1 = prim.positions[prim.indices[t + 1]],
+                          &c2 = prim.positions[prim.indices[t + 2]];
+          glm::vec3 fn = glm::cross(c1 - a, c2 - a);
+          for (int k = 0; k < 3; ++k) n[prim.indices[t + size_t(k)]] += fn;
+        }
+      }
+      b.vertexBase[ii][pi] = long(b.points.size());
+      for (size_t v = 0; v < prim.positions.size(); ++v) {
+        glm::vec3 wn = normalMatrix * n[v];
+        float len = glm::length(wn);
+        wn = len > 0.0f ? wn / len : glm::vec3(0.0f, 1.0f, 0.0f);
+        b.points.push_back({glm::vec3(inst.transform * glm::vec4(prim.positions[v], 1.0f)), wn, false});
+        b.normals.push_back(wn);
+        b.materials.push_back(surfaceMaterialAtVertex(scene, inst.mesh, int(pi), uint32_t(v)));
+      }
+    }
+  }
+  return b;
+}
+
+// Outgoing radiance of every bake point, laid out for lookups at ray hits.
+struct RadianceField {
+  int pageSize = 0;
+  std::vector<std::vector<glm::vec3>> pages;  // dilated lightmap-resolution Lo
+  std::vector<glm::vec3> perPoint;            // Lo per bake point (vertex points are read from here)
+};
+
+RadianceField makeField(const BakePoints& b, const std::vector<glm::vec3>& lo, int pageCount, int pageSize,
+                        int dilationPasses) {
+  RadianceField f;
+  f.pageSize = pageSize;
+  f.perPoint = lo;
+  f.pages.assign(size_t(pageCount), std::vector<glm::vec3>(size_t(pageSize) * size_t(pageSize), glm::vec3(0.0f)));
+  std::vector<std::vector<uint8_t>> valid(size_t(pageCount), std::vector<uint8_t>(size_t(pageSize) * size_t(pageSize), 0));
+  for (size_t i = 0; i < b.texelCount; ++i) {
+    f.pages[size_t(b.texelOf[i].first)][b.texelOf[i].second] = lo[i];
+    valid[size_t(b.texelOf[i].first)][b.texelOf[i].second] = 1;
+  }
+  for (size_t pg = 0; pg < f.pages.size(); ++pg) dilate(f.pages[pg], valid[pg], pageSize, dilationPasses);
+  return f;
+}
+
+class HitShader {
+ public:
+  HitShader(const Scene& scene, const AtlasLayout& atlas, const BakePoints& points, const RadianceField& field,
+            bool emitters)
+      : scene_(scene), atlas_(atlas), points_(points), field_(field), emitters_(emitters) {}
+
+  glm::vec3 operator()(const SurfaceHit& hit, const glm::vec3& dir) const {
+    switch (hit.kind) {
+      case SurfaceHit::Kind::Miss: return emitters_ ? skyRadiance(scene_.sky, dir) : glm::vec3(0.0f);
+      case SurfaceHit::Kind::ShapeLight:
+        return emitters_ ? scene_.shapeLights[size_t(hit.shapeLight)].radiance : glm::vec3(0.0f);
+      case SurfaceHit::Kind::Mesh: break;
+    }
+    const Instance& inst = scene_.instances[size_t(hit.instance)];
+    const Primitive& prim = scene_.meshes[size_t(inst.mesh)].primitives[size_t(hit.primitive)];
+    if (hit.backFace && !(prim.material >= 0 && scene_.materials[size_t(prim.material)].doubleSided))
+      return glm::vec3(0.0f);  // the inside of a closed mesh: no light
+    const uint32_t* idx = &prim.indices[size_t(hit.triangle) * 3];
+    const float w0 = 1.0f - hit.barycentric.x - hit.barycentric.y, w1 = hit.barycentric.x, w2 = hit.barycentric.y;
+    int entry = atlas_.entryOfInstance[size_t(hit.instance)];
+    if (entry >= 0) {
+      const AtlasEntry& e = atlas_.entries[size_t(entry)];
+      glm::vec2 uv = w0 * prim.uv1[idx[0]] + w1 * prim.uv1[idx[1]] + w2 * prim.uv1[idx[2]];
+      return bilinear(field_.pages[size_t(e.page)], (uv * e.scale + e.offset) * float(field_.pageSize) - 0.5f);
+    }
+    long base = points_.vertexBase[size_t(hit.instance)].empty() ? -1 : points_.vertexBase[size_t(hit.instance)][size_t(hit.primitive)];
+    if (base < 0) return glm::vec3(0.0f);
+    const auto& lo = field_.perPoint;
+    return w0 * lo[size_t(base) + idx[0]] + w1 * lo[size_t(base) + idx[1]] + w2 * lo[size_t(base) + idx[2]];
+  }
+
+ private:
+  glm::vec3 bilinear(const std::vector<glm::vec3>& page, glm::vec2 p) const {
+    const int n = field_.pageSize;
+    float fx = std::floor(p.x), fy = std::floor(p.y);
+    float tx = p.x - fx, ty = p.y - fy;
+    auto at = [&](int x, int y) {
+      x = std::clamp(x, 0, n - 1);
+      y = std::clamp(y, 0, n - 1);
+      return page[size_t(y) * size_t(n) + size_t(x)];
+    };
+    int x = int(fx), y = int(fy);
+    return glm::mix(glm::mix(at(x, y), at(x + 1, y), tx), glm::mix(at(x, y + 1), at(x + 1, y + 1), tx), ty);
+  }
+
+  const Scene& scene_;
+  const AtlasLayout& atlas_;
+  const BakePoints& points_;
+  const RadianceField& field_;
+  bool emitters_;
+};
+
+bool hasEmissiveStaticGeometry(const Scene& scene) {
+  for (const Instance& inst : scene.instances) {
+    if (inst.dynamic || inst.mesh < 0) continue;
+    for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives)
+      if (p.material >= 0 && glm::any(glm::greaterThan(scene.materials[size_t(p.material)].emissive, glm::vec3(0.0f))))
+        return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+float defaultNormalOffset(const Scene& scene) {
+  Bounds b;
+  for (const Instance& inst : scene.instances) {
+    if (inst.mesh < 0) continue;
+    for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives)
+      for (const glm::vec3& v : p.positions) b.extend(glm::vec3(inst.transform * glm::vec4(v, 1.0f)));
+  }
+  float diag = b.empty ? 1.0f : glm::length(b.max - b.min);
+  return std::max(1e-4f, 1e-5f * diag);
+}
+
+LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels,
+                              const RadianceCapture& capture, const RadiosityOptions& options) {
+  LightmapLighting out;
+  out.pageSize = atlas.pageSize;
+  const size_t pageTexels = size_t(atlas.pageSize) * size_t(atlas.pageSize);
+  out.sh.assign(size_t(atlas.pageCount), std::vector<math::Sh1Rgb>(pageTexels));
+  out.valid.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
+
+  BakePoints pts = gatherPoints(scene, atlas, texels);
+  if (pts.texelCount == 0) {
+    out.notes.push_back("lightmap: skipped, no lightmapped texels");
+    return out;
+  }
+  const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
+  CaptureOptions co;
+  co.cubeResolution = options.cubeResolution;
+  co.jitter = options.jitter;
+  co.seed = options.seed;
+  co.threads = options.threads;
+  co.normalOffset = offset;
+
+  bool hasLocal = false, hasSun = scene.sun() != nullptr;
+  for (const PunctualLight& l : scene.lights) hasLocal |= l.type != PunctualType::Directional;
+  const bool emitters = scene.sky.type != SkyType::None || !scene.shapeLights.empty() ||
+                        hasEmissiveStaticGeometry(scene) || hasLocal;
+
+  std::vector<std::vector<LightSample>> sunSamples, localSamples;
+  if (hasSun) sunSamples = sampleLights(scene, capture, pts.points, true, false, offset, options.threads);
+  if (hasLocal) localSamples = sampleLights(scene, capture, pts.points, false, true, offset, options.threads);
+
+  std::vector<math::Sh1Rgb> accumulated(pts.points.size());
+  std::vector<glm::vec3> prevE(pts.points.size(), glm::vec3(0.0f));
+  double accumulatedEnergy = 0.0;
+
+  auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters) {
+    auto start = std::chrono::steady_clock::now();
+    RadianceField field = makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
+    HitShader shader(scene, atlas, pts, field, seesEmitters);
+    CaptureOptions passOptions = co;
+    passOptions.seed = options.seed + uint32_t(pass) * 7919u;  // new strata per pass
+    CaptureResult r = capture.capture(pts.points, shader, passOptions);
+    if (pass == 1 && hasLocal)
+      for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);
+    PassReport rep;
+    rep.pass = pass;
+    rep.rays = r.stats.rays;
+    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount), std::vector<glm::vec3>(pageTexels, glm::vec3(0.0f)));
+    for (size_t i = 0; i < pts.points.size(); ++i) {
+      accumulated[i] += r.sh[i];
+      prevE[i] = glm::max(math::shIrradiance(r.sh[i], pts.normals[i]), glm::vec3(0.0f));
+      if (i < pts.texelCount) {
+        passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
+        rep.energy += math::luma(prevE[i]);
+      }
+    }
+    accumulatedEnergy += rep.energy;
+    rep.relativeGain = accumulatedEnergy > 0.0 ? rep.energy / accumulatedEnergy : 0.0;
+    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.rays += rep.rays;
+    out.passes.push_back(rep);
+    out.passIrradiance.push_back(std::move(passE));
+  };
+
+  // Pass 1: emitters.
+  std::vector<glm::vec3> lo(pts.points.size());
+  if (emitters) {
+    for (size_t i = 0; i < pts.points.size(); ++i) lo[i] = pts.materials[i].emission;
+    runPass(1, lo, true);
+  } else {
+    out.notes.push_back("pass 1: skipped, the scene has no sky, emissive surface, shape light or point/spot light");
+  }
+
+  // Pass 2: the analytic lights (with visibility) and pass 1, reflected.
+  if (!hasSun && !emitters) {
+    out.notes.push_back("pass 2+: skipped, no light in the scene: the lightmap is black");
+  } else {
+    int maxBounces = options.bounces >= 0 ? options.bounces : options.maxPasses - 1;
+    for (int bounce = 1; bounce <= maxBounces; ++bounce) {
+      for (size_t i = 0; i < pts.points.size(); ++i) {
+        glm::vec3 source = prevE[i];
+        if (bounce == 1 && hasSun) source += irradianceFrom(sunSamples[i], pts.normals[i]);
+        lo[i] = pts.materials[i].albedo * kInvPi * source;
+      }
+      runPass(bounce + 1, lo, false);
+      const PassReport& last = out.passes.back();
+      if (options.bounces < 0 && bounce >= 1 && (last.energy <= 0.0 || last.relativeGain < options.autoEpsilon)) break;
+    }
+    if (options.bounces < 0 && out.passes.back().relativeGain >= options.autoEpsilon)
+      out.notes.push_back("bounces auto: stopped at the " + std::to_string(options.maxPasses) + "-pass ceiling");
+  }
+
+  for (size_t i = 0; i < pts.texelCount; ++i) {
+    out.sh[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = accumulated[i];
+    out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
+  }
+  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses);
+  return out;
+}
+
+std::vector<std::vector<glm::vec3>> accumulatedIrradiance(const LightmapLighting& lighting, const TexelSet& texels) {
+  std::vector<std::vector<glm::vec3>> out(lighting.sh.size());
+  for (size_t pg = 0; pg < lighting.sh.size(); ++pg) {
+    out[pg].assign(lighting.sh[pg].size(), glm::vec3(0.0f));
+    for (size_t i = 0; i < lighting.sh[pg].size(); ++i) {
+      if (!lighting.valid[pg][i]) continue;
+      glm::vec3 n = texels.pages[pg].texels[i].normal;
+      if (n == glm::vec3(0.0f)) n = glm::vec3(0.0f, 1.0f, 0.0f);  // dilated padding: no surface of its own
+      out[pg][i] = glm::max(math::shIrradiance(lighting.sh[pg][i], n), glm::vec3(0.0f));
+    }
+  }
+  return out;
+}
+
+}  // namespace glim::cook

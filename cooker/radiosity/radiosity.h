@@ -1,0 +1,64 @@
+// Radiosity by cube-map capture, as the engine notes bake (DESIGN.md "Radiosity"):
+//   pass 1 sees only emissive things — sky, emissive materials, sphere/box lights —
+//          plus the static point/spot lights' direct term (analytic);
+//   pass 2 sees surfaces lit by the analytic lights (with visibility) and by pass 1;
+//   pass k ≥ 3 sees surfaces lit by pass k−1.
+// Each pass captures every valid lightmap texel (and every vertex of static meshes
+// without lightmap UVs, which are lit per vertex during the bake so that they bounce
+// light instead of showing black or glowing) and adds the result to the accumulated
+// incoming radiance. Hit points shade as Lo = Le + albedo/π · E.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "cooker/atlas/atlas.h"
+#include "cooker/capture/radiance_capture.h"
+#include "cooker/import/scene.h"
+#include "cooker/texels/texels.h"
+#include "runtime/math/sh.h"
+
+namespace glim::cook {
+
+struct RadiosityOptions {
+  int cubeResolution = 32;
+  int bounces = -1;            // passes after the first; -1 = auto
+  double autoEpsilon = 1e-3;   // auto: stop when a pass adds less than this share of the accumulated energy
+  int maxPasses = 100;         // auto's ceiling
+  bool jitter = false;
+  uint32_t seed = 1;
+  int threads = 0;
+  float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)
+  int dilationPasses = 4;
+};
+
+struct PassReport {
+  int pass = 0;
+  double seconds = 0.0;
+  uint64_t rays = 0;
+  double energy = 0.0;        // sum over valid texels of the pass's irradiance luma
+  double relativeGain = 0.0;  // energy / accumulated energy after the pass
+};
+
+struct LightmapLighting {
+  int pageSize = 0;
+  std::vector<std::vector<math::Sh1Rgb>> sh;  // [page][texel] accumulated incoming radiance, dilated
+  std::vector<std::vector<uint8_t>> valid;    // [page][texel] 1 where sh holds data (after dilation)
+  // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and tests).
+  std::vector<std::vector<std::vector<glm::vec3>>> passIrradiance;
+  std::vector<PassReport> passes;
+  std::vector<std::string> notes;  // what was skipped and why
+  uint64_t rays = 0;
+};
+
+float defaultNormalOffset(const Scene& scene);
+
+LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels,
+                              const RadianceCapture& capture, const RadiosityOptions& options);
+
+// Irradiance along a texel's normal of the accumulated lighting, for every texel ([page][texel]).
+std::vector<std::vector<glm::vec3>> accumulatedIrradiance(const LightmapLighting& lighting, const TexelSet& texels);
+
+}  // namespace glim::cook

@@ -1,0 +1,2 @@
+glim_add_test(test_radiosity test_radiosity.cpp)
+target_link_libraries(test_radiosity PRIVATE glim_radiosity)

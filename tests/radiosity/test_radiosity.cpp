@@ -1,0 +1,216 @@
+// Radiosity passes against analytic answers: white furnace, uniform sky, leaks, determinism.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "bake_scenes.h"
+#include "cooker/capture/embree_capture.h"
+#include "cooker/radiosity/radiosity.h"
+#include "runtime/math/color.h"
+
+namespace {
+
+using namespace glim::cook;
+using glim::test::addBox;
+using glim::test::addGround;
+using glim::test::addMaterial;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Baked {
+  AtlasLayout atlas;
+  TexelSet texels;
+  LightmapLighting lighting;
+  std::vector<std::vector<glm::vec3>> irradiance;
+};
+
+Baked bake(const Scene& s, float texelsPerMeter, RadiosityOptions ro) {
+  Baked b;
+  AtlasOptions ao;
+  ao.texelsPerMeter = texelsPerMeter;
+  auto atlas = packAtlas(s, ao);
+  EXPECT_TRUE(atlas.ok());
+  b.atlas = *atlas;
+  b.texels = rasterizeTexels(s, b.atlas);
+  auto capture = makeEmbreeCapture(s);
+  EXPECT_TRUE(capture.ok());
+  invalidateBackFacingTexels(b.texels, **capture, {});
+  b.lighting = bakeLightmap(s, b.atlas, b.texels, **capture, ro);
+  b.irradiance = accumulatedIrradiance(b.lighting, b.texels);
+  return b;
+}
+
+TEST(Radiosity, WhiteFurnace) {
+  // Inside a closed box whose faces all emit Le and reflect a: incoming radiance Le/(1−a).
+  for (float a : {0.5f, 0.8f}) {
+    Scene s;
+    const float Le = 0.7f;
+    addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(a), glm::vec3(Le)));
+    RadiosityOptions ro;
+    ro.cubeResolution = 16;
+    Baked b = bake(s, 4.0f, ro);
+    ASSERT_GT(b.lighting.passes.size(), 3u);
+    const double want = kPi * Le / (1.0 - a);
+    size_t checked = 0;
+    for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+      for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+        if (!b.texels.pages[pg].texels[i].valid()) continue;
+        ASSERT_NEAR(b.irradiance[pg][i].g, want, 0.01 * want) << "a=" << a << " texel " << i;
+        ++checked;
+      }
+    EXPECT_EQ(checked, b.texels.stats().valid());
+    EXPECT_GT(checked, 300u);
+  }
+}
+
+TEST(Radiosity, UniformSkyOverAnUnoccludedPlane) {
+  Scene s;
+  addGround(s, 200.0f, addMaterial(s, glm::vec3(0.5f)));
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(1.3f);
+  RadiosityOptions ro;
+  ro.cubeResolution = 32;
+  Baked b = bake(s, 0.05f, ro);  // 20 × 20 texels
+  ASSERT_GE(b.lighting.passes.size(), 1u);
+  double want = kPi * 1.3;
+  size_t n = 0;
+  for (size_t i = 0; i < b.irradiance[0].size(); ++i) {
+    if (!b.texels.pages[0].texels[i].valid()) continue;
+    EXPECT_NEAR(b.irradiance[0][i].r, want, 0.005 * want);
+    ++n;
+  }
+  EXPECT_GT(n, 300u);
+  // Nothing above the plane to bounce from: pass 2 adds nothing, auto stops there.
+  EXPECT_EQ(b.lighting.passes.size(), 2u);
+  EXPECT_EQ(b.lighting.passes[1].energy, 0.0);
+}
+
+// A walled room: outer faces outward, inner faces inward, wall thickness t.
+void addRoom(Scene& s, glm::vec3 lo, glm::vec3 hi, float t, int material) {
+  addBox(s, lo, hi, /*inward=*/false, material);
+  addBox(s, lo + glm::vec3(t), hi - glm::vec3(t), /*inward=*/true, material);
+}
+
+TEST(Radiosity, ClosedRoomBesideASunlitExteriorStaysDark) {
+  Scene s;
+  int grey = addMaterial(s, glm::vec3(0.6f));
+  addGround(s, 8.0f, grey);
+  addRoom(s, {-2, 0.01f, -2}, {2, 3, 2}, 0.2f, grey);
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(1.0f);
+  PunctualLight sun;
+  sun.type = PunctualType::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  sun.intensity = 5.0f;
+  s.lights.push_back(sun);
+  RadiosityOptions ro;
+  ro.cubeResolution = 16;
+  ro.bounces = 3;
+  Baked b = bake(s, 2.0f, ro);
+  double inside = 0.0, outside = 0.0;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+      const LightmapTexel& t = b.texels.pages[pg].texels[i];
+      if (!t.valid()) continue;
+      double e = glim::math::luma(b.irradiance[pg][i]);
+      if (t.instance == 2) inside = std::max(inside, e);       // the room's inner faces
+      if (t.instance == 0) outside = std::max(outside, e);     // the ground
+    }
+  EXPECT_GT(outside, 3.0);
+  // Rays cannot cross closed geometry, so any light inside is a leak through texel
+  // placement or lookups; one part in 10^4 of the exterior would already show in 8 bits.
+  EXPECT_LT(inside, 1e-4 * outside);
+}
+
+TEST(Radiosity, ATexelThickWallBetweenALitAndAnUnlitRoomDoesNotLeak) {
+  Scene s;
+  const float texel = 0.25f;  // 4 texels per metre
+  int grey = addMaterial(s, glm::vec3(0.6f));
+  int lamp = addMaterial(s, glm::vec3(0.6f), glm::vec3(10.0f));
+  // Lit room [-3, 0) and unlit room (0, 3] in x, sharing a wall of one texel's thickness.
+  addBox(s, {-3, 0, -1}, {-texel / 2, 2, 1}, /*inward=*/true, lamp);
+  addBox(s, {texel / 2, 0, -1}, {3, 2, 1}, /*inward=*/true, grey);
+  RadiosityOptions ro;
+  ro.cubeResolution = 16;
+  ro.bounces = 2;
+  Baked b = bake(s, 1.0f / texel, ro);
+  double lit = 0.0, dark = 0.0;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+      const LightmapTexel& t = b.texels.pages[pg].texels[i];
+      if (!t.valid()) continue;
+      double e = glim::math::luma(b.irradiance[pg][i]);
+      (t.instance == 0 ? lit : dark) = std::max(t.instance == 0 ? lit : dark, e);
+    }
+  EXPECT_GT(lit, 10.0);
+  EXPECT_EQ(dark, 0.0);
+}
+
+TEST(Radiosity, BitIdenticalWhateverTheThreadCount) {
+  Scene s;
+  int grey = addMaterial(s, glm::vec3(0.6f, 0.5f, 0.4f));
+  addGround(s, 10.0f, grey);
+  addBox(s, {-1, 0, -1}, {1, 2, 1}, false, grey);
+  s.sky.type = SkyType::Gradient;
+  s.sky.zenith = {0.3f, 0.5f, 1.0f};
+  s.sky.horizon = {0.8f, 0.8f, 0.9f};
+  s.sky.ground = {0.2f, 0.2f, 0.2f};
+  RadiosityOptions ro;
+  ro.cubeResolution = 8;
+  ro.bounces = 2;
+  ro.jitter = true;
+  ro.threads = 1;
+  Baked a = bake(s, 2.0f, ro);
+  ro.threads = 2;
+  Baked c = bake(s, 2.0f, ro);
+  ASSERT_EQ(a.lighting.sh.size(), c.lighting.sh.size());
+  for (size_t pg = 0; pg < a.lighting.sh.size(); ++pg)
+    EXPECT_EQ(std::memcmp(a.lighting.sh[pg].data(), c.lighting.sh[pg].data(), a.lighting.sh[pg].size() * sizeof(a.lighting.sh[pg][0])), 0);
+}
+
+TEST(Radiosity, SkipsWhatTheSceneDoesNotCallFor) {
+  Scene s;
+  addGround(s, 5.0f, addMaterial(s, glm::vec3(0.5f)));
+  RadiosityOptions ro;
+  ro.cubeResolution = 4;
+  Baked dark = bake(s, 1.0f, ro);
+  EXPECT_TRUE(dark.lighting.passes.empty());
+  ASSERT_EQ(dark.lighting.notes.size(), 2u);
+  EXPECT_NE(dark.lighting.notes[0].find("pass 1: skipped"), std::string::npos);
+
+  PunctualLight sun;
+  sun.type = PunctualType::Directional;
+  sun.direction = {0, -1, 0};
+  s.lights.push_back(sun);
+  Baked sunOnly = bake(s, 1.0f, ro);
+  ASSERT_FALSE(sunOnly.lighting.passes.empty());
+  EXPECT_EQ(sunOnly.lighting.passes[0].pass, 2) << "no emitters: the first pass run is the sun's bounce";
+}
+
+TEST(Radiosity, PointLightDirectTermIsInTheLightmap) {
+  Scene s;
+  addGround(s, 5.0f, addMaterial(s, glm::vec3(0.0f)));
+  PunctualLight p;
+  p.type = PunctualType::Point;
+  p.position = {0, 2, 0};
+  p.intensity = 8.0f;
+  s.lights.push_back(p);
+  RadiosityOptions ro;
+  ro.cubeResolution = 4;
+  Baked b = bake(s, 2.0f, ro);
+  // The texel under the light: E = I/d² = 2, stored as a delta from straight above:
+  // L0 = Y0·E; SH L1 then reconstructs 0.75·E along the normal (the order-1 loss).
+  const TexelPage& page = b.texels.pages[0];
+  float bestD = 1e9f;
+  size_t best = 0;
+  for (size_t i = 0; i < page.texels.size(); ++i)
+    if (page.texels[i].valid() && glm::length(page.texels[i].position) < bestD) {
+      bestD = glm::length(page.texels[i].position);
+      best = i;
+    }
+  float d2 = 4.0f + bestD * bestD;
+  float cosT = 2.0f / std::sqrt(d2);
+  EXPECT_NEAR(b.lighting.sh[0][best].c[0].r, glim::math::kShY0 * 8.0 / d2, 1e-3);
+  EXPECT_NEAR(b.irradiance[0][best].r, 0.25f * 8.0f / d2 + 0.5f * 8.0f / d2 * cosT, 1e-2);
+}
+
+}  // namespace
