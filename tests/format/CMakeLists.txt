@@ -6,3 +6,8 @@ foreach(t roundtrip quantise corrupt write pack)
   glim_add_test(test_format_${t} ${t}_test.cpp)
   target_link_libraries(test_format_${t} PRIVATE glim_format_testkit glim_pack)
 endforeach()
+
+if(GLIM_BENCHMARKS)
+  glim_add_executable(bench_format_read read_benchmark.cpp)
+  target_link_libraries(bench_format_read PRIVATE glim_format_testkit glim_level_writer benchmark::benchmark)
+endif()

@@ -241,6 +241,13 @@ TEST(FormatCorrupt, GlimcookVerifyExitsTwo) {
   };
   const auto good = fullFile();
   EXPECT_EQ(run(good, "good.glim"), 0);
+  {
+    std::ifstream out(dir + "/good.glim.out");
+    const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    // 8 bytes per texel + 32 bytes of page records over 48 texels; 16 bytes per probe + a 48-byte aligned record.
+    EXPECT_NE(text.find("lightmap: 2 pages, 48 texels, 8.67 bytes per texel"), std::string::npos) << text;
+    EXPECT_NE(text.find("probes: 1 grids, 12 probes, 20.00 bytes per probe"), std::string::npos) << text;
+  }
   auto truncated = good;
   truncated.resize(good.size() / 2);
   EXPECT_EQ(run(truncated, "truncated.glim"), 2);
