@@ -21,3 +21,10 @@ glim_add_library(glim_import
   scene_graph.cpp
   sky_image.cpp)
 target_link_libraries(glim_import PUBLIC glim_glm PRIVATE glim_tinygltf PkgConfig::OIIO)
+
+# Fuzz builds: coverage instrumentation for the code the fuzzer explores
+# (the fuzz target itself adds -fsanitize=fuzzer and the libFuzzer main).
+if(GLIM_FUZZ)
+  target_compile_options(glim_import PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(glim_tinygltf PRIVATE -fsanitize=fuzzer-no-link)
+endif()

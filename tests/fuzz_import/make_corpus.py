@@ -50,14 +50,14 @@ def main():
             for f in files:
                 p = os.path.join(root, f)
                 tag = os.path.relpath(p, assets).replace(os.sep, "_")
-                if f.endswith(".glb") and os.path.getsize(p) < 200_000:
+                if f.endswith(".glb") and os.path.getsize(p) < 70_000:
                     shutil.copy(p, os.path.join(out, tag))
                 elif f.endswith(".gltf"):
                     try:
                         data = pack_glb(p)
                     except (OSError, KeyError, ValueError):
                         continue
-                    if len(data) < 200_000:
+                    if len(data) < 70_000:
                         open(os.path.join(out, tag + ".glb"), "wb").write(data)
 
 if __name__ == "__main__":
