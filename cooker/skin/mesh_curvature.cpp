@@ -104,6 +104,7 @@ std::vector<glm::dvec3> weldedNormals(const Primitive& prim, const Welded& w,
 struct EdgeSample {
   glm::dvec3 direction;
   double curvature;
+  uint32_t neighbour;
 };
 
 double vertexMeanCurvature(const glm::dvec3& normal, const std::vector<EdgeSample>& edges,
@@ -208,8 +209,8 @@ Result<MeshCurvature> estimateMeshCurvature(const Primitive& prim, const std::st
       continue;
     }
     const double k = glm::dot(normals[j] - normals[i], d) / len2;
-    perVertex[i].push_back({d, k});
-    perVertex[j].push_back({-d, k});
+    perVertex[i].push_back({d, k, j});
+    perVertex[j].push_back({-d, k, i});
   }
 
   std::vector<float> welded(w.positions.size(), 0.0f);
@@ -222,6 +223,21 @@ Result<MeshCurvature> estimateMeshCurvature(const Primitive& prim, const std::st
     const double h = vertexMeanCurvature(normals[v], perVertex[v], fallback);
     if (fallback) ++out.fallbackVertexCount;
     welded[v] = std::isfinite(h) ? float(h) : 0.0f;
+  }
+  // Neighbour averaging (Jacobi: every pass reads the previous one), over the
+  // edges the estimate used; vertices on no usable edge stay 0.
+  std::vector<std::vector<uint32_t>> neighbours(w.positions.size());
+  for (size_t v = 0; v < perVertex.size(); ++v) {
+    for (const EdgeSample& e : perVertex[v]) neighbours[v].push_back(e.neighbour);
+  }
+  for (int pass = 0; pass < options.smoothingPasses; ++pass) {
+    std::vector<float> next(welded.size(), 0.0f);
+    for (size_t v = 0; v < welded.size(); ++v) {
+      double sum = welded[v];
+      for (uint32_t u : neighbours[v]) sum += welded[u];
+      next[v] = float(sum / double(1 + neighbours[v].size()));
+    }
+    welded.swap(next);
   }
   for (size_t i = 0; i < n; ++i) out.meanCurvature[i] = welded[w.remap[i]];
   return out;

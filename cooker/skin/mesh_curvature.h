@@ -15,6 +15,13 @@ struct CurvatureOptions {
   // Vertices closer than this fraction of the bounds diagonal are one point
   // (seams split vertices; the estimate must not see a hole there).
   float weldTolerance = 1e-6f;
+  // Passes of neighbour averaging over the welded mesh after the estimate.
+  // Scanned meshes carry vertex-scale bumps (LeePerrySmith: median 11 degrees
+  // between the normals of neighbouring vertices) that are no curvature the
+  // millimetre-scale scattering sees; each pass averages a vertex with its
+  // one-ring, widening the scale by about one edge. A constant field (sphere,
+  // cylinder, plane) is unchanged.
+  int smoothingPasses = 0;
 };
 
 struct MeshCurvature {

@@ -9,4 +9,4 @@ if(GLSLANG_VALIDATOR)
 endif()
 
 glim_add_test(test_skin_curvature test_skin_curvature.cpp)
-target_link_libraries(test_skin_curvature PRIVATE glim_skin)
+target_link_libraries(test_skin_curvature PRIVATE glim_skin glim_import)

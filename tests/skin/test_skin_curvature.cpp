@@ -1,10 +1,14 @@
 // Per-vertex mean curvature from a mesh: known shapes, seams, degenerate input.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "cooker/import/import.h"
 #include "cooker/skin/mesh_curvature.h"
 
 namespace glim::cook::skin {
@@ -176,6 +180,73 @@ TEST(SkinCurvature, MapsToTheSkinParameter) {
   const auto c = computeSkinCurvature(uvSphere(0.004f, 32, 16, true), SkinParams{1.0f}, "sphere");
   ASSERT_TRUE(c.ok());
   for (float v : *c) EXPECT_NEAR(v, (0.25f - 0.0625f) / 0.4375f, 0.02f);
+}
+
+TEST(SkinCurvature, SmoothingKeepsConstantFieldsAndCalmsNoise) {
+  CurvatureOptions smooth;
+  smooth.smoothingPasses = 8;
+  const float radius = 0.1f;
+  const auto exact = estimateMeshCurvature(uvSphere(radius, 48, 24, true), "sphere", smooth);
+  ASSERT_TRUE(exact.ok());
+  for (float k : exact->meanCurvature) EXPECT_NEAR(k * radius, 1.0f, 0.03f);
+  // Deterministic pseudo-random normal noise of ~3 degrees.
+  Primitive noisy = uvSphere(radius, 48, 24, true);
+  for (size_t i = 0; i < noisy.normals.size(); ++i) {
+    const glm::vec3 jitter(std::sin(i * 12.9898f), std::sin(i * 78.233f), std::sin(i * 37.719f));
+    noisy.normals[i] = glm::normalize(noisy.normals[i] + 0.05f * jitter);
+  }
+  auto spread = [&](int passes) {
+    CurvatureOptions o;
+    o.smoothingPasses = passes;
+    const auto h = estimateMeshCurvature(noisy, "noisy sphere", o);
+    double sum = 0.0, sum2 = 0.0;
+    for (float k : h->meanCurvature) {
+      sum += k * radius;
+      sum2 += double(k * radius) * (k * radius);
+    }
+    const double n = double(h->meanCurvature.size());
+    return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
+  };
+  EXPECT_LT(spread(8), 0.5 * spread(0));
+}
+
+TEST(SkinCurvature, LeePerrySmithHeadScan) {
+  const std::string path = GLIM_SHARED_DIR "/assets/LeePerrySmith/LeePerrySmith.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "asset not present: " << path;
+  ImportOptions options;
+  options.loadImages = false;
+  const Result<Scene> scene = importScene(path, options);
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  ASSERT_FALSE(scene->meshes.empty());
+  ASSERT_FALSE(scene->meshes[0].primitives.empty());
+  const Primitive& prim = scene->meshes[0].primitives[0];
+  const auto h = estimateMeshCurvature(prim, "LeePerrySmith.glb: mesh 0 primitive 0");
+  ASSERT_TRUE(h.ok()) << h.message();
+  ASSERT_EQ(h->meanCurvature.size(), prim.positions.size());
+  for (float k : h->meanCurvature) ASSERT_TRUE(std::isfinite(k));
+
+  // The back of the head (the rear quarter of its depth, sparsely meshed) is
+  // sphere-like: convex, with H x half-width near 1. The face (front half,
+  // densely meshed around eyes, nose and lips) is far more curved.
+  const glm::vec3 lo = prim.bounds.min, hi = prim.bounds.max;
+  const float halfWidth = 0.5f * (hi.x - lo.x);
+  std::vector<float> back, front;
+  for (size_t i = 0; i < prim.positions.size(); ++i) {
+    const float depth = (prim.positions[i].z - lo.z) / (hi.z - lo.z);
+    if (depth < 0.25f) back.push_back(h->meanCurvature[i]);
+    if (depth > 0.5f) front.push_back(std::abs(h->meanCurvature[i]));
+  }
+  ASSERT_GT(back.size(), 100u);
+  ASSERT_GT(front.size(), 1000u);
+  std::sort(back.begin(), back.end());
+  std::sort(front.begin(), front.end());
+  const float backMedian = back[back.size() / 2], frontMedian = front[front.size() / 2];
+  std::printf("LeePerrySmith: %zu vertices, %zu welded, half-width %.3g; median H back %.3g, "
+              "median |H| front %.3g (1/file unit)\n",
+              prim.positions.size(), h->weldedVertexCount, halfWidth, backMedian, frontMedian);
+  EXPECT_GT(backMedian * halfWidth, 0.5f);
+  EXPECT_LT(backMedian * halfWidth, 4.0f);
+  EXPECT_GT(frontMedian, 4.0f * backMedian);
 }
 
 }  // namespace
