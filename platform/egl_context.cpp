@@ -5,8 +5,6 @@
 #include <EGL/eglext.h>
 
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,36 +51,11 @@ bool hasToken(const char* list, const char* name) {
   return false;
 }
 
-// eglTerminate ends a display for every user of it, and eglGetPlatformDisplay
-// hands the same EGLDisplay to every caller: count glim's users so that
-// destroying one context does not pull the display from under another.
-class DisplayUsers {
- public:
-  static void acquire(EGLDisplay display) {
-    std::lock_guard<std::mutex> lock(mutex());
-    ++counts()[display];
-  }
-  static void release(EGLDisplay display) {
-    std::lock_guard<std::mutex> lock(mutex());
-    auto it = counts().find(display);
-    if (it == counts().end()) return;
-    if (--it->second == 0) {
-      counts().erase(it);
-      eglTerminate(display);
-    }
-  }
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  static std::map<EGLDisplay, int>& counts() {
-    static std::map<EGLDisplay, int> c;
-    return c;
-  }
-};
-
+// Displays are initialised once and never terminated. eglGetPlatformDisplay
+// hands every caller the same EGLDisplay and eglTerminate ends it for all of
+// them, so terminating with one context would break another; and terminating
+// the last unloads Mesa's driver (dlclose), which costs a driver reload on the
+// next context and leaves LeakSanitizer unable to attribute Mesa's own leaks.
 class EglContext final : public HeadlessContext {
  public:
   EglContext(Provider provider, Api api, int width, int height)
@@ -93,7 +66,6 @@ class EglContext final : public HeadlessContext {
     if (display_ == EGL_NO_DISPLAY) return;
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
     if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
-    DisplayUsers::release(display_);
   }
 
   Api api() const override { return api_; }
@@ -105,7 +77,6 @@ class EglContext final : public HeadlessContext {
     EGLint major = 0, minor = 0;
     if (!eglInitialize(display, &major, &minor)) return makeError(eglFailure("eglInitialize"));
     display_ = display;
-    DisplayUsers::acquire(display);
 
     const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
     const bool egl15 = major > 1 || (major == 1 && minor >= 5);

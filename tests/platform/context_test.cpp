@@ -93,6 +93,19 @@ TEST(Context, VersionStringsParse) {
   EXPECT_EQ(parseGlVersion("garbage").major, 0);
 }
 
+TEST(Context, DebugOptionTurnsOnDebugOutput) {
+  for (Provider provider : {Provider::EglSurfaceless, Provider::OSMesa}) {
+    ContextOptions options;
+    options.debug = true;
+    options.order = {provider};
+    auto context = createHeadlessContext(Api::GL3, options);
+    if (!context && provider != Provider::OSMesa) continue;  // no surfaceless EGL here
+    ASSERT_TRUE(context) << context.message();
+    EXPECT_EQ(glIsEnabled(GL_DEBUG_OUTPUT), GL_TRUE) << providerName(provider);
+    EXPECT_EQ(glIsEnabled(GL_DEBUG_OUTPUT_SYNCHRONOUS), GL_TRUE) << providerName(provider);
+  }
+}
+
 // Contexts of both providers alive at once: each draws into its own state.
 TEST(Context, SwitchesBetweenEglAndOsMesa) {
   ContextOptions eglOnly;

@@ -72,8 +72,13 @@ TEST(GlimInfo, UsageErrorsExitWithOne) {
 
 // With no usable Mesa driver nothing can make a context: every provider is
 // tried and named with its reason, and the exit code is 2 (not a crash).
+// Mesa leaks in its failed eglInitialize and unloads the driver, so a
+// sanitizer build cannot attribute (or suppress) those leaks: leak checking
+// is off for this one child.
 TEST(GlimInfo, NoDriverExitsWithTwoNamingEveryProvider) {
-  const CommandResult r = run("GALLIUM_DRIVER=glim-no-such-driver " + kInfo + " --api gl3 2>&1");
+  const CommandResult r = run(
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+      "GALLIUM_DRIVER=glim-no-such-driver " + kInfo + " --api gl3 2>&1");
   ASSERT_EQ(r.exitCode, 2) << r.output;
   for (const char* name : {"egl-surfaceless: ", "egl-device: ", "egl: ", "osmesa: "})
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " missing from:\n" << r.output;
