@@ -17,7 +17,8 @@ struct CellKey {
 };
 struct CellHash {
   size_t operator()(const CellKey& k) const {
-    return size_t(k.x * 73856093LL) ^ size_t(k.y * 19349663LL) ^ size_t(k.z * 83492791LL);
+    // Unsigned arithmetic: wrapping is defined.
+    return size_t(uint64_t(k.x) * 73856093u ^ uint64_t(k.y) * 19349663u ^ uint64_t(k.z) * 83492791u);
   }
 };
 
@@ -27,16 +28,20 @@ struct Welded {
 };
 
 // Welds positions within `tolerance`: a grid of that cell size, searching the
-// 27 cells around each point, in input order (deterministic).
-Welded weldPositions(const std::vector<glm::vec3>& positions, double tolerance) {
+// 27 cells around each point, in input order (deterministic). Cells count
+// from `origin` (the bounds' minimum), so with tolerance >= 1e-6 x diagonal
+// every key stays below ~1e6 and fits an int64.
+Welded weldPositions(const std::vector<glm::vec3>& positions, const glm::dvec3& origin,
+                     double tolerance) {
   Welded w;
   w.remap.resize(positions.size());
   std::unordered_map<CellKey, std::vector<uint32_t>, CellHash> grid;
   const double cell = std::max(tolerance, 1e-30);
+  auto cellOf = [&](double v) { return int64_t(std::clamp(std::floor(v / cell), -4e15, 4e15)); };
   for (size_t i = 0; i < positions.size(); ++i) {
     const glm::dvec3 p(positions[i]);
-    const CellKey key{int64_t(std::floor(p.x / cell)), int64_t(std::floor(p.y / cell)),
-                      int64_t(std::floor(p.z / cell))};
+    const glm::dvec3 q = p - origin;
+    const CellKey key{cellOf(q.x), cellOf(q.y), cellOf(q.z)};
     int64_t found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
@@ -179,8 +184,9 @@ Result<MeshCurvature> estimateMeshCurvature(const Primitive& prim, const std::st
   out.meanCurvature.assign(n, 0.0f);
   if (n == 0) return out;
   const double diagonal = glm::length(glm::dvec3(bounds.max) - glm::dvec3(bounds.min));
-  const double tolerance = std::max(double(options.weldTolerance) * diagonal, 1e-12);
-  const Welded w = weldPositions(prim.positions, tolerance);
+  const double weld = options.weldTolerance >= 0.0f ? double(options.weldTolerance) : 0.0;  // NaN -> 0
+  const double tolerance = std::max(weld * diagonal, 1e-12);
+  const Welded w = weldPositions(prim.positions, glm::dvec3(bounds.min), tolerance);
   out.weldedVertexCount = w.positions.size();
 
   std::vector<uint32_t> triangles;
