@@ -1,5 +1,7 @@
 #include "samples/make_sample/courtyard.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <tuple>
@@ -21,6 +23,9 @@ constexpr float kArcadeDepth = 5.2f;     // from the north wall's inner face
 constexpr float kArcadeCeiling = 3.5f;   // underside of the roof slab
 constexpr float kRoofThickness = 0.3f;
 constexpr float kBenchHeight = 0.8f;
+// Long walls and the roof are split into pieces no longer than this: a
+// mesh's lightmap is square, and a 40 m x 4 m wall would fill a fifth of it.
+constexpr float kMaxPieceLength = 10.0f;
 
 const glm::vec3 kUp{0.0f, 1.0f, 0.0f};
 
@@ -51,6 +56,7 @@ class CourtyardBuilder {
 
   // Boxes of the same size, faces and material share one mesh (one glTF mesh, many nodes).
   int boxMesh(const char* name, glm::vec3 size, BoxFaces faces, int mat, bool lightmapped) {
+    size = glm::round(size * 1000.0f) / 1000.0f;  // millimetres: 16.4 - 14.8 and 26.4 - 24.8 are one size
     const auto key = std::make_tuple(size.x, size.y, size.z, faces, mat, lightmapped);
     if (auto it = boxes_.find(key); it != boxes_.end()) return it->second;
     char label[96];
@@ -92,11 +98,18 @@ class CourtyardBuilder {
     const glm::quat rotation = run.alongZ ? yaw(-glm::half_pi<float>()) : glm::quat(1, 0, 0, 0);
     int piece = 0;
     auto place = [&](float from, float to, float bottom, float top, BoxFaces faces) {
-      const glm::vec3 size(to - from, top - bottom, kWallThickness);
-      const int mesh = boxMesh("wall", size, faces, mat, true);
-      const glm::vec3 centre = run.start + along * (0.5f * (from + to)) + kUp * (0.5f * (bottom + top));
-      const int n = node(parent, std::string(run.name) + "_" + std::to_string(piece++), centre, mesh);
-      at(n).rotation = rotation;
+      const int pieces = std::max(1, static_cast<int>(std::ceil((to - from) / kMaxPieceLength - 1e-3f)));
+      const float length = (to - from) / static_cast<float>(pieces);
+      for (int k = 0; k < pieces; ++k) {
+        BoxFaces f = faces;
+        if (k > 0) f &= static_cast<BoxFaces>(~kFaceNegX);           // ends hidden against the next piece
+        if (k < pieces - 1) f &= static_cast<BoxFaces>(~kFacePosX);
+        const int mesh = boxMesh("wall", {length, top - bottom, kWallThickness}, f, mat, true);
+        const float centreAlong = from + length * (static_cast<float>(k) + 0.5f);
+        const glm::vec3 centre = run.start + along * centreAlong + kUp * (0.5f * (bottom + top));
+        const int n = node(parent, std::string(run.name) + "_" + std::to_string(piece++), centre, mesh);
+        at(n).rotation = rotation;
+      }
     };
     float cursor = 0.0f;
     for (const Opening& o : run.openings) {
@@ -171,8 +184,14 @@ SampleScene buildCourtyard() {
   // walk underneath sees only sky through the colonnade and bounced light.
   const int arcade = b.node(-1, "colonnade", {0, 0, 0});  // not "arcade": that is the camera
   const float roofFront = -inner + kArcadeDepth;
-  b.node(arcade, "arcade_roof", {0, kArcadeCeiling + 0.5f * kRoofThickness, -inner + 0.5f * kArcadeDepth},
-         b.boxMesh("roof", {2 * inner, kRoofThickness, kArcadeDepth}, kFacePosY | kFaceNegY | kFacePosZ, roof, true));
+  const int roofPiece = b.boxMesh("roof", {2 * inner / 4, kRoofThickness, kArcadeDepth},
+                                  kFacePosY | kFaceNegY | kFacePosZ, roof, true);
+  for (int i = 0; i < 4; ++i) {
+    b.node(arcade, "arcade_roof_" + std::to_string(i),
+           {-inner + (static_cast<float>(i) + 0.5f) * (2 * inner / 4), kArcadeCeiling + 0.5f * kRoofThickness,
+            -inner + 0.5f * kArcadeDepth},
+           roofPiece);
+  }
   const int column = b.boxMesh("column", {0.4f, kArcadeCeiling, 0.4f}, kNoBottom & ~kFacePosY, stone, true);
   for (int i = 0; i < 10; ++i) {
     b.node(arcade, "arcade_column_" + std::to_string(i),

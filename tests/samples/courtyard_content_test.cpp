@@ -42,10 +42,18 @@ class CourtyardContent : public ::testing::Test {
     }
   }
 
+  // Under one of the roof slabs (nodes "arcade_roof_*").
   bool underArcadeRoof(const glm::vec3& p) const {
-    glm::vec3 lo, hi;
-    meshBounds(nodeNamed("arcade_roof"), &lo, &hi);
-    return p.x > lo.x && p.x < hi.x && p.z > lo.z && p.z < hi.z && p.y < lo.y;
+    bool anyRoof = false;
+    for (size_t i = 0; i < model->nodes.size(); ++i) {
+      if (model->nodes[i].name.rfind("arcade_roof", 0) != 0 || model->nodes[i].mesh < 0) continue;
+      anyRoof = true;
+      glm::vec3 lo, hi;
+      meshBounds(static_cast<int>(i), &lo, &hi);
+      if (p.x > lo.x && p.x < hi.x && p.z > lo.z && p.z < hi.z && p.y < lo.y) return true;
+    }
+    EXPECT_TRUE(anyRoof) << "no arcade_roof nodes";
+    return false;
   }
 
   const tinygltf::Model* model = nullptr;
