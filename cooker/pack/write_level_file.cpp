@@ -72,7 +72,7 @@ Status writeFileAtomically(const std::string& path, const std::vector<uint8_t>& 
   static std::atomic<unsigned> counter{0};
   const std::string tmp = temporaryPrefix(path) + std::to_string(getpid()) + "-" + std::to_string(counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return makeError(tmp + ": cannot create: " + errnoText());
+  if (fd < 0) return makeError(path + ": cannot create the temporary file " + tmp + ": " + errnoText());
   Status st = writeAll(fd, bytes, opts, tmp);
   if (st && ::fsync(fd) != 0) st = makeError(tmp + ": fsync failed: " + errnoText());
   if (::close(fd) != 0 && st) st = makeError(tmp + ": close failed: " + errnoText());
