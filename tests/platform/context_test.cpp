@@ -2,6 +2,9 @@
 // repeated creation, and switching between providers in one process.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+
 #include "platform/context.h"
 #include "platform/gl.h"
 #include "platform/gl_context_info.h"
@@ -135,6 +138,29 @@ TEST(Context, SwitchesBetweenEglAndOsMesa) {
   egl.value()->releaseCurrent();
   EXPECT_FALSE(egl.value()->isCurrent());
   EXPECT_EQ(currentHeadlessContext(), nullptr);
+}
+
+// Each thread has its own current context and its own function table.
+TEST(Context, ThreadsEachHaveTheirOwnCurrentContext) {
+  std::atomic<int> failures{0};
+  auto work = [&](float value) {
+    auto context = createHeadlessContext(Api::GL3);
+    if (!context) {
+      ++failures;
+      return;
+    }
+    for (int i = 0; i < 50; ++i) {
+      glClearColor(value, 0.0f, 0.0f, 1.0f);
+      GLfloat color[4] = {};
+      glGetFloatv(GL_COLOR_CLEAR_VALUE, color);
+      if (color[0] != value || currentHeadlessContext() != context.value().get()) ++failures;
+    }
+  };
+  std::thread a(work, 0.25f), b(work, 0.5f);
+  a.join();
+  b.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_EQ(currentHeadlessContext(), nullptr);  // none was made on this thread
 }
 
 class ContextPerProvider : public testing::TestWithParam<test::ProviderCase> {};

@@ -100,6 +100,27 @@ TEST_P(CapsPerProvider, JsonHasEveryField) {
   EXPECT_NE(text.find(caps.renderer), std::string::npos);
 }
 
+TEST_P(CapsPerProvider, QueryLeavesBindingsAsItFoundThem) {
+  GLIM_CONTEXT_OR_SKIP(context, GetParam());
+  GLuint texture = 0, framebuffer = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  (void)queryDeviceCaps();
+  GLint boundTexture = 0, boundFramebuffer = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &boundTexture);
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &boundFramebuffer);
+  EXPECT_EQ(GLuint(boundTexture), texture);
+  EXPECT_EQ(GLuint(boundFramebuffer), framebuffer);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &framebuffer);
+  glDeleteTextures(1, &texture);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllProviders, CapsPerProvider,
                          testing::ValuesIn(test::allProviderCases()), test::caseName);
 
