@@ -126,12 +126,15 @@ class CourtyardBuilder {
     return lightmapped ? LightmapUV::atDensity(kTexelsPerMeter) : LightmapUV::none();
   }
 
+  // Names stay unique (pieces of one size can differ in which faces they keep).
   int addMesh(const std::string& name, MeshData data, int mat) {
-    scene.meshes.push_back({name, std::move(data), mat});
+    const int uses = ++meshNameUses_[name];
+    scene.meshes.push_back({uses == 1 ? name : name + "_" + std::to_string(uses), std::move(data), mat});
     return static_cast<int>(scene.meshes.size()) - 1;
   }
 
   std::map<std::tuple<float, float, float, BoxFaces, int, bool>, int> boxes_;
+  std::map<std::string, int> meshNameUses_;
 };
 
 }  // namespace
