@@ -121,9 +121,10 @@ class EmbreeCapture final : public RadianceCapture {
     result.backFaceFraction.assign(points.size(), 0.0f);
     std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
 
-    parallelFor(points.size(), options.threads, [&](size_t i) {
-      capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i]);
-    });
+    parallelFor(
+        points.size(), options.threads,
+        [&](size_t i) { capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i]); },
+        options.progress);
     for (size_t i = 0; i < points.size(); ++i) {
       result.stats.rays += rays[i];
       result.stats.backFaceHits += back[i];
@@ -159,24 +160,26 @@ class EmbreeCapture final : public RadianceCapture {
   static constexpr unsigned kEmitterMask = 2u;    // shape lights
 
   template <class Fn>
-  static void parallelFor(size_t count, int threadCount, const Fn& fn) {
+  static void parallelFor(size_t count, int threadCount, const Fn& fn,
+                          const std::function<void(size_t, size_t)>& progress = {}) {
     unsigned threads = threadCount > 0 ? unsigned(threadCount) : std::max(1u, std::thread::hardware_concurrency());
     threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, count / 64)));
     std::atomic<size_t> next{0};
-    auto worker = [&]() {
+    auto worker = [&](bool reports) {
       for (;;) {
-        size_t begin = next.fetch_add(256);
+        size_t begin = next.fetch_add(64);
         if (begin >= count) return;
-        size_t end = std::min(count, begin + 256);
+        size_t end = std::min(count, begin + 64);
         for (size_t i = begin; i < end; ++i) fn(i);
+        if (reports && progress) progress(std::min(count, next.load()), count);
       }
     };
     if (threads <= 1) {
-      worker();
+      worker(true);
       return;
     }
     std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker, t == 0);
     for (auto& t : pool) t.join();
   }
 

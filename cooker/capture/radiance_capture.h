@@ -46,6 +46,8 @@ struct CaptureOptions {
   uint32_t seed = 1;
   int threads = 0;           // 0 = all cores
   float normalOffset = 1e-3f;  // ray origins move this far (metres) along the normal
+  // Called now and then from one worker thread with (points done, points in all).
+  std::function<void(size_t, size_t)> progress;
 };
 
 struct CaptureStats {

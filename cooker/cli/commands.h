@@ -5,6 +5,7 @@
 namespace glim::cli {
 
 int runInspect(int argc, char** argv);  // glimcook inspect SCENE [--json]
+int runBake(int argc, char** argv);     // glimcook bake SCENE -o LEVEL.glim [options]
 int runPack(int argc, char** argv);     // glimcook pack SCENE -o LEVEL.glim [--target ios|mac|pc]
 int runVerify(int argc, char** argv);   // glimcook verify LEVEL.glim [--json]
 

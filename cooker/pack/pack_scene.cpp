@@ -39,6 +39,8 @@ class ScenePacker {
     if (name_.empty()) name_ = "scene";
   }
 
+  const std::vector<uint32_t>& levelInstanceOf() const { return levelInstanceOf_; }
+
   Result<Level> run() {
     level_.target = opts_.target;
     materials();
@@ -202,10 +204,13 @@ class ScenePacker {
   }
 
   void instances() {
-    for (const cook::Instance& src : scene_.instances) {
+    levelInstanceOf_.assign(scene_.instances.size(), kNone);
+    for (size_t si = 0; si < scene_.instances.size(); ++si) {
+      const cook::Instance& src = scene_.instances[si];
       if (src.mesh < 0 || static_cast<size_t>(src.mesh) >= meshOf_.size() || meshOf_[static_cast<size_t>(src.mesh)] == kNone) {
         continue;  // its mesh was dropped (warned above)
       }
+      levelInstanceOf_[si] = static_cast<uint32_t>(level_.instances.size());
       Instance inst;
       inst.name = src.name;
       inst.mesh = meshOf_[static_cast<size_t>(src.mesh)];
@@ -277,12 +282,16 @@ class ScenePacker {
   std::map<std::pair<int, ColorSpace>, uint32_t> textureOf_;
   std::vector<uint32_t> meshOf_;
   size_t lightmappable_ = 0;
+  std::vector<uint32_t> levelInstanceOf_;
 };
 
 }  // namespace
 
-Result<Level> packScene(const cook::Scene& scene, const PackOptions& options) {
-  return ScenePacker(scene, options).run();
+Result<Level> packScene(const cook::Scene& scene, const PackOptions& options, std::vector<uint32_t>* levelInstanceOf) {
+  ScenePacker packer(scene, options);
+  Result<Level> level = packer.run();
+  if (level.ok() && levelInstanceOf) *levelInstanceOf = packer.levelInstanceOf();
+  return level;
 }
 
 }  // namespace glim::pack

@@ -4,6 +4,9 @@
 // sun flattened. The meta section records what was not baked and why.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "cooker/import/scene.h"
 #include "cooker/pack/quantise_primitive.h"
 #include "platform/result.h"
@@ -19,6 +22,9 @@ struct PackOptions {
   bool splitLargePrimitives = true;
 };
 
-Result<format::Level> packScene(const cook::Scene& scene, const PackOptions& options);
+// `levelInstanceOf`, when given, receives for every Scene::instances index the index of
+// its format::Level instance, or format::kNone where the instance was dropped.
+Result<format::Level> packScene(const cook::Scene& scene, const PackOptions& options,
+                                std::vector<uint32_t>* levelInstanceOf = nullptr);
 
 }  // namespace glim::pack

@@ -214,6 +214,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     HitShader shader(scene, atlas, pts, field, seesEmitters);
     CaptureOptions passOptions = co;
     passOptions.seed = options.seed + uint32_t(pass) * 7919u;  // new strata per pass
+    if (options.progress) passOptions.progress = [&](size_t done, size_t all) { options.progress(pass, done, all); };
     CaptureResult r = capture.capture(pts.points, shader, passOptions);
     if (pass == 1 && hasLocal)
       for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);

@@ -9,6 +9,7 @@
 // incoming radiance. Hit points shade as Lo = Le + albedo/π · E.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct RadiosityOptions {
   int threads = 0;
   float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)
   int dilationPasses = 4;
+  // Progress of the pass in flight: (pass, points done, points in all); may be empty.
+  std::function<void(int, size_t, size_t)> progress;
 };
 
 struct PassReport {

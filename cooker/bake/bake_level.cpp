@@ -1,0 +1,205 @@
+#include "cooker/bake/bake_level.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "cooker/atlas/atlas.h"
+#include "cooker/capture/embree_capture.h"
+#include "cooker/encode/encode_lightmap.h"
+#include "cooker/pack/target_profile.h"
+#include "cooker/report/image_file.h"
+#include "cooker/texels/texels.h"
+
+namespace glim::cook {
+
+namespace {
+
+class StageTimer {
+ public:
+  explicit StageTimer(BakeReport& r) : report_(r) {}
+  void done(const std::string& name) {
+    auto now = std::chrono::steady_clock::now();
+    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count()});
+    last_ = now;
+  }
+
+ private:
+  BakeReport& report_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+Status dump(const std::string& dir, const LightmapLighting& lighting, const TexelSet& texels,
+            const EncodedLightmap& encoded) {
+  std::error_code ec;
+  for (size_t pg = 0; pg < lighting.sh.size(); ++pg) {
+    const std::string pageDir = dir + "/page" + std::to_string(pg);
+    std::filesystem::create_directories(pageDir, ec);
+    if (ec) return makeError(pageDir + ": cannot create: " + ec.message());
+    const int n = lighting.pageSize;
+    const size_t count = size_t(n) * size_t(n);
+    auto rgb = [&](const std::vector<glm::vec3>& v) {
+      std::vector<float> f(count * 3);
+      for (size_t i = 0; i < count; ++i)
+        for (int c = 0; c < 3; ++c) f[i * 3 + size_t(c)] = v[i][c];
+      return f;
+    };
+    std::vector<std::vector<glm::vec3>> acc = accumulatedIrradiance(lighting, texels);
+    if (auto s = writeExr(pageDir + "/irradiance.exr", n, n, 3, rgb(acc[pg]), {"R", "G", "B"}); !s) return s;
+    std::vector<float> sh(count * 12);
+    std::vector<std::string> names;
+    for (int k = 0; k < 4; ++k)
+      for (const char* c : {"R", "G", "B"}) names.push_back("L" + std::to_string(k) + "." + c);
+    for (size_t i = 0; i < count; ++i)
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c) sh[i * 12 + size_t(k * 3 + c)] = lighting.sh[pg][i].c[size_t(k)][c];
+    if (auto s = writeExr(pageDir + "/sh.exr", n, n, 12, sh, names); !s) return s;
+    for (size_t p = 0; p < lighting.passes.size(); ++p) {
+      std::string name = pageDir + "/irradiance_pass" + std::to_string(lighting.passes[p].pass) + ".exr";
+      if (auto s = writeExr(name, n, n, 3, rgb(lighting.passIrradiance[p][pg]), {"R", "G", "B"}); !s) return s;
+    }
+    std::vector<uint8_t> valid(count);
+    for (size_t i = 0; i < count; ++i) {
+      switch (texels.pages[pg].texels[i].state) {
+        case TexelState::Covered: valid[i] = 255; break;
+        case TexelState::Conservative: valid[i] = 160; break;
+        case TexelState::Invalid: valid[i] = 64; break;
+        case TexelState::Empty: valid[i] = 0; break;
+      }
+    }
+    if (auto s = writePng(pageDir + "/valid.png", n, n, 1, valid); !s) return s;
+    if (auto s = writePng(pageDir + "/lightmap0.png", n, n, 4, encoded.pages[pg].image0); !s) return s;
+    if (auto s = writePng(pageDir + "/lightmap1.png", n, n, 4, encoded.pages[pg].image1); !s) return s;
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report) {
+  auto start = std::chrono::steady_clock::now();
+  StageTimer timer(report);
+  const std::string name = scene.sourcePath.empty() ? "scene" : std::filesystem::path(scene.sourcePath).filename().string();
+  if (options.cubeResolution < 0 || options.cubeResolution > 512)
+    return makeError(name + ": --cube-res must be in [1, 512], got " + std::to_string(options.cubeResolution));
+  if (options.bounces < -1 || options.bounces > 1000)
+    return makeError(name + ": --bounces must be auto or in [0, 1000], got " + std::to_string(options.bounces));
+  if (options.threads < 0 || options.threads > 4096)
+    return makeError(name + ": --threads must be in [0, 4096], got " + std::to_string(options.threads));
+
+  std::vector<uint32_t> levelInstanceOf;
+  auto packed = pack::packScene(scene, options.pack, &levelInstanceOf);
+  if (!packed) return packed.error();
+  format::Level level = std::move(*packed);
+  timer.done("pack");
+
+  const pack::TargetProfile& profile = pack::targetProfile(options.pack.target);
+  AtlasOptions ao;
+  ao.texelsPerMeter = options.texelsPerMeter > 0.0f ? options.texelsPerMeter : scene.texelsPerMeter.value_or(4.0f);
+  ao.maxPageSize = int(profile.maxLightmapPage);
+  auto atlas = packAtlas(scene, ao);
+  if (!atlas) return makeError(name + ": " + atlas.message());
+  for (const std::string& w : atlas->warnings) report.warnings.push_back(name + ": " + w);
+  report.pages = atlas->pageCount;
+  report.pageSize = atlas->pageSize;
+  report.occupancy = atlas->occupancy;
+  timer.done("atlas");
+
+  auto setMeta = [&](const std::string& key, const std::string& value) {
+    for (auto& [k, v] : level.meta.entries)
+      if (k == key) { v = value; return; }
+    level.meta.entries.emplace_back(key, value);
+  };
+
+  if (atlas->entries.empty()) {
+    report.notes.push_back("lightmap: skipped, nothing is lightmapped (no static instance has TEXCOORD_1)");
+    setMeta("lighting", "not baked: no static instance has lightmap UVs (TEXCOORD_1)");
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return level;
+  }
+
+  auto capture = makeEmbreeCapture(scene);
+  if (!capture) return makeError(name + ": " + capture.message());
+  timer.done("ray-tracing scene");
+
+  TexelSet texels = rasterizeTexels(scene, *atlas);
+  BackFaceOptions bo;
+  bo.threads = options.threads;
+  bo.normalOffset = defaultNormalOffset(scene);
+  invalidateBackFacingTexels(texels, **capture, bo);
+  TexelStats ts = texels.stats();
+  report.texels = ts.covered + ts.conservative + ts.invalid;
+  report.validTexels = ts.valid();
+  report.invalidTexels = ts.invalid;
+  report.conservativeTexels = ts.conservative;
+  timer.done("texels");
+
+  RadiosityOptions ro;
+  ro.cubeResolution = options.cubeResolution > 0 ? options.cubeResolution
+                      : options.quality == BakeQuality::Draft ? 16
+                      : options.quality == BakeQuality::High  ? 64
+                                                              : 32;
+  ro.autoEpsilon = options.quality == BakeQuality::Draft ? 1e-2 : options.quality == BakeQuality::High ? 1e-4 : 1e-3;
+  ro.jitter = options.quality == BakeQuality::High;
+  ro.bounces = options.bounces;
+  ro.threads = options.threads;
+  if (options.progress)
+    ro.progress = [&](int pass, size_t done, size_t all) {
+      options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
+    };
+  report.cubeResolution = ro.cubeResolution;
+  LightmapLighting lighting = bakeLightmap(scene, *atlas, texels, **capture, ro);
+  for (const std::string& n : lighting.notes) report.notes.push_back(n);
+  report.passes = lighting.passes;
+  report.rays = lighting.rays;
+  timer.done("radiosity");
+
+  EncodedLightmap encoded = encodeLightmap(lighting, texels);
+  report.maxLuma = encoded.maxLuma;
+  report.clippedL0 = encoded.clippedL0;
+  report.clippedL1 = encoded.clippedL1;
+  for (const EncodedLightmapPage& p : encoded.pages) {
+    format::LightmapPage page;
+    page.width = page.height = uint32_t(p.size);
+    page.image0 = p.image0;
+    page.image1 = p.image1;
+    level.lightmapPages.push_back(std::move(page));
+  }
+  for (const AtlasEntry& e : atlas->entries) {
+    uint32_t li = levelInstanceOf[size_t(e.instance)];
+    if (li == format::kNone) continue;
+    format::Instance& inst = level.instances[li];
+    inst.lighting = format::InstanceLighting::Lightmapped;
+    inst.lightmapPage = uint32_t(e.page);
+    inst.lightmapScaleOffset = {e.scale.x, e.scale.y, e.offset.x, e.offset.y};
+  }
+  level.meta.bakedEffects |= format::kBakedLightmap;
+  level.meta.lumaMin = 0.0f;
+  level.meta.lumaMax = encoded.maxLuma;
+  level.meta.texelsPerMeter = ao.texelsPerMeter;
+  level.meta.bounceCount = lighting.passes.empty() ? 0u : uint32_t(lighting.passes.back().pass - 1);
+  setMeta("lighting", "baked: " + std::to_string(lighting.passes.size()) + " passes, cube " +
+                          std::to_string(ro.cubeResolution) + ", " + std::to_string(report.validTexels) +
+                          " valid texels, luma range " + fmt(encoded.maxLuma));
+  setMeta("probes", "not baked: the irradiance-volume bake is not built yet");
+  if (scene.sun())
+    setMeta("staticShadow", "not baked: sun direction kept; the distance-field bake is not built yet");
+  std::string skipped;
+  for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
+  if (!skipped.empty()) setMeta("lightingNotes", skipped);
+  timer.done("encode");
+
+  if (!options.dumpDir.empty()) {
+    if (auto s = dump(options.dumpDir, lighting, texels, encoded); !s) return s.error();
+    timer.done("dump");
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return level;
+}
+
+}  // namespace glim::cook

@@ -1,0 +1,56 @@
+// The whole lightmap bake as one function: Scene -> format::Level for a target.
+//   pack (geometry, materials, ...) -> atlas -> texels (+ back-face validity)
+//   -> radiosity passes -> encode -> lightmap pages + instance lightmap transforms.
+// Each stage runs only when the scene calls for it; the report says what was
+// skipped and why, and how long each stage took.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cooker/import/scene.h"
+#include "cooker/pack/pack_scene.h"
+#include "cooker/radiosity/radiosity.h"
+#include "platform/result.h"
+#include "runtime/format/level.h"
+
+namespace glim::cook {
+
+enum class BakeQuality { Draft, Default, High };
+
+struct BakeOptions {
+  pack::PackOptions pack;
+  BakeQuality quality = BakeQuality::Default;
+  int cubeResolution = 0;      // 0 = from quality (16 / 32 / 64)
+  int bounces = -1;            // -1 = auto
+  float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
+  int threads = 0;             // 0 = all cores
+  std::string dumpDir;         // "" = no dump
+  // Called with a stage name and its progress in [0, 1]; may be empty.
+  std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+struct BakeStage {
+  std::string name;
+  double seconds = 0.0;
+};
+
+struct BakeReport {
+  size_t texels = 0, validTexels = 0, invalidTexels = 0, conservativeTexels = 0;
+  int pages = 0, pageSize = 0;
+  double occupancy = 0.0;
+  int cubeResolution = 0;
+  uint64_t rays = 0;
+  double seconds = 0.0;
+  float maxLuma = 0.0f;
+  size_t clippedL0 = 0, clippedL1 = 0;
+  std::vector<PassReport> passes;
+  std::vector<BakeStage> stages;
+  std::vector<std::string> notes;     // what was skipped and why
+  std::vector<std::string> warnings;
+};
+
+Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report);
+
+}  // namespace glim::cook

@@ -1,0 +1,172 @@
+// glimcook bake SCENE -o LEVEL.glim [--target ios|mac|pc] [--quality draft|default|high]
+//   [--cube-res N] [--bounces N|auto] [--texels-per-meter T] [--threads N] [--dump DIR]
+// Imports, bakes the lightmap (atlas, texels, radiosity, encoding) and writes the level.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <string>
+
+#include "cooker/bake/bake_level.h"
+#include "cooker/cli/commands.h"
+#include "cooker/import/import.h"
+#include "cooker/pack/target_profile.h"
+#include "cooker/pack/write_level_file.h"
+
+namespace glim::cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: glimcook bake SCENE.gltf|.glb -o LEVEL.glim [--target ios|mac|pc] [--quality draft|default|high]\n"
+    "                     [--cube-res N] [--bounces N|auto] [--texels-per-meter T] [--threads N] [--dump DIR]\n";
+
+int usage(const std::string& why) {
+  std::fprintf(stderr, "glimcook bake: %s\n%s", why.c_str(), kUsage);
+  return 1;
+}
+
+bool parseInt(const char* s, int lo, int hi, int& out) {
+  char* end = nullptr;
+  long v = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || v < lo || v > hi) return false;
+  out = int(v);
+  return true;
+}
+
+// A bar on a terminal, a plain line every few seconds otherwise.
+class Progress {
+ public:
+  Progress() : tty_(isatty(2) != 0) {}
+  void operator()(const std::string& stage, double f) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto now = std::chrono::steady_clock::now();
+    if (tty_) {
+      if (stage == stage_ && now - last_ < std::chrono::milliseconds(100) && f < 1.0) return;
+      int filled = int(std::lround(f * 30.0));
+      std::fprintf(stderr, "\r%-8s [%s%s] %5.1f%%", stage.c_str(), std::string(size_t(filled), '#').c_str(),
+                   std::string(size_t(30 - filled), '.').c_str(), f * 100.0);
+      if (f >= 1.0) std::fprintf(stderr, "\n");
+    } else {
+      if (stage == stage_ && now - last_ < std::chrono::seconds(5)) return;
+      std::fprintf(stderr, "%s: %.0f%%\n", stage.c_str(), f * 100.0);
+    }
+    std::fflush(stderr);
+    stage_ = stage;
+    last_ = now;
+  }
+
+ private:
+  bool tty_;
+  std::mutex mutex_;
+  std::string stage_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+int runBake(int argc, char** argv) {
+  std::string scenePath, outPath;
+  cook::BakeOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "-o" || a == "--output") {
+      const char* v = value();
+      if (!v) return usage("-o needs a path");
+      outPath = v;
+    } else if (a == "--target") {
+      const char* v = value();
+      auto t = v ? pack::parseTarget(v) : std::nullopt;
+      if (!t) return usage("--target must be ios, mac or pc");
+      options.pack.target = *t;
+    } else if (a == "--quality") {
+      const char* v = value();
+      std::string q = v ? v : "";
+      if (q == "draft") options.quality = cook::BakeQuality::Draft;
+      else if (q == "default") options.quality = cook::BakeQuality::Default;
+      else if (q == "high") options.quality = cook::BakeQuality::High;
+      else return usage("--quality must be draft, default or high");
+    } else if (a == "--cube-res") {
+      const char* v = value();
+      if (!v || !parseInt(v, 1, 512, options.cubeResolution)) return usage("--cube-res must be an integer in [1, 512]");
+    } else if (a == "--bounces") {
+      const char* v = value();
+      if (v && std::string(v) == "auto") options.bounces = -1;
+      else if (!v || !parseInt(v, 0, 1000, options.bounces)) return usage("--bounces must be auto or an integer in [0, 1000]");
+    } else if (a == "--texels-per-meter") {
+      const char* v = value();
+      char* end = nullptr;
+      float t = v ? std::strtof(v, &end) : 0.0f;
+      if (!v || end == v || *end != '\0' || !(t > 0.0f) || t > 1e4f)
+        return usage("--texels-per-meter must be a number in (0, 10000]");
+      options.texelsPerMeter = t;
+    } else if (a == "--threads") {
+      const char* v = value();
+      if (!v || !parseInt(v, 1, 4096, options.threads)) return usage("--threads must be an integer in [1, 4096]");
+    } else if (a == "--dump") {
+      const char* v = value();
+      if (!v) return usage("--dump needs a directory");
+      options.dumpDir = v;
+    } else if (a == "-h" || a == "--help") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage("unknown option " + a);
+    } else if (scenePath.empty()) {
+      scenePath = a;
+    } else {
+      return usage("unexpected argument " + a);
+    }
+  }
+  if (scenePath.empty()) return usage("no scene given");
+  if (outPath.empty()) return usage("no output given (-o LEVEL.glim)");
+
+  auto scene = cook::importScene(scenePath);
+  if (!scene) {
+    std::fprintf(stderr, "glimcook bake: %s\n", scene.message().c_str());
+    return 2;
+  }
+  for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  Progress progress;
+  options.progress = [&](const std::string& stage, double f) { progress(stage, f); };
+  cook::BakeReport report;
+  auto level = cook::bakeLevel(*scene, options, report);
+  if (!level) {
+    std::fprintf(stderr, "glimcook bake: %s\n", level.message().c_str());
+    return 2;
+  }
+  if (auto st = pack::writeLevelFile(*level, outPath); !st) {
+    std::fprintf(stderr, "glimcook bake: %s\n", st.message().c_str());
+    return 2;
+  }
+  for (const auto& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const auto& [k, v] : level->meta.entries)
+    if (k == "warning") std::fprintf(stderr, "warning: %s\n", v.c_str());
+
+  std::printf("%s: target %s\n", outPath.c_str(), format::targetName(level->target));
+  std::printf("  lightmap: %d page(s) of %d², occupancy %.1f%%, cube %d\n", report.pages, report.pageSize,
+              report.occupancy * 100.0, report.cubeResolution);
+  std::printf("  texels: %zu (valid %zu, of which %zu conservative border texels; %zu invalid)\n", report.texels,
+              report.validTexels, report.conservativeTexels, report.invalidTexels);
+  for (const auto& p : report.passes)
+    std::printf("  pass %d: %.2f s, %llu rays, adds %.3g%% of the accumulated energy\n", p.pass, p.seconds,
+                static_cast<unsigned long long>(p.rays), p.relativeGain * 100.0);
+  std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
+              report.clippedL1);
+  for (const auto& n : report.notes) std::printf("  skipped: %s\n", n.c_str());
+  std::printf("  time:");
+  for (const auto& s : report.stages) std::printf(" %s %.2f s;", s.name.c_str(), s.seconds);
+  double radiositySeconds = 0.0;
+  for (const auto& s : report.stages)
+    if (s.name == "radiosity") radiositySeconds = s.seconds;
+  std::printf(" total %.2f s\n  rays: %llu, %.2f Mrays/s\n", report.seconds, static_cast<unsigned long long>(report.rays),
+              radiositySeconds > 0 ? double(report.rays) / radiositySeconds * 1e-6 : 0.0);
+  if (!options.dumpDir.empty()) std::printf("  dump: %s\n", options.dumpDir.c_str());
+  return 0;
+}
+
+}  // namespace glim::cli
