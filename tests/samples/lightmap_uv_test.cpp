@@ -39,6 +39,19 @@ struct LightmappedPrimitive {
   std::vector<uint32_t> indices;
 };
 
+std::vector<LightmappedPrimitive> lightmappedPrimitives(const tinygltf::Model& model) {
+  std::vector<LightmappedPrimitive> out;
+  for (int m : staticMeshes(model)) {
+    const tinygltf::Mesh& mesh = model.meshes[static_cast<size_t>(m)];
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+      if (!p.attributes.count("TEXCOORD_1")) continue;
+      out.push_back({mesh.name, readVec3(model, p.attributes.at("POSITION")), readVec3(model, p.attributes.at("NORMAL")),
+                     readVec2(model, p.attributes.at("TEXCOORD_1")), readIndices(model, p.indices)});
+    }
+  }
+  return out;
+}
+
 class LightmapUV : public ::testing::TestWithParam<bool> {  // param: Draco variant
  protected:
   void SetUp() override {
@@ -46,19 +59,7 @@ class LightmapUV : public ::testing::TestWithParam<bool> {  // param: Draco vari
     ASSERT_TRUE(s.error.empty()) << s.error;
     model = GetParam() ? &s.draco : &s.plain;
   }
-
-  std::vector<LightmappedPrimitive> primitives() const {
-    std::vector<LightmappedPrimitive> out;
-    for (int m : staticMeshes(*model)) {
-      const tinygltf::Mesh& mesh = model->meshes[static_cast<size_t>(m)];
-      for (const tinygltf::Primitive& p : mesh.primitives) {
-        if (!p.attributes.count("TEXCOORD_1")) continue;
-        out.push_back({mesh.name, readVec3(*model, p.attributes.at("POSITION")), readVec3(*model, p.attributes.at("NORMAL")),
-                       readVec2(*model, p.attributes.at("TEXCOORD_1")), readIndices(*model, p.indices)});
-      }
-    }
-    return out;
-  }
+  std::vector<LightmappedPrimitive> primitives() const { return lightmappedPrimitives(*model); }
 
   const tinygltf::Model* model = nullptr;
 };
@@ -119,9 +120,15 @@ TEST_P(LightmapUV, GuttersHoldAtTheScenesTexelDensity) {
   }
 }
 
-TEST_P(LightmapUV, FlatMeshesHaveUniformTexelDensity) {
-  if (GetParam()) GTEST_SKIP() << "quantised UVs: checked on the plain variant";
-  for (const LightmappedPrimitive& p : primitives()) {
+INSTANTIATE_TEST_SUITE_P(Variants, LightmapUV, ::testing::Values(false, true),
+                         [](const auto& param) { return param.param ? "Draco" : "Plain"; });
+
+// Plain variant only: Draco's quantised UVs perturb the ratios.
+TEST(LightmapUVPlain, FlatMeshesHaveUniformTexelDensity) {
+  const GeneratedCourtyard& s = generatedCourtyard();
+  ASSERT_TRUE(s.error.empty()) << s.error;
+  size_t checked = 0;
+  for (const LightmappedPrimitive& p : lightmappedPrimitives(s.plain)) {
     std::vector<double> ratios;
     bool flat = true;
     for (size_t i = 0; i < p.indices.size() && flat; i += 3) {
@@ -131,13 +138,12 @@ TEST_P(LightmapUV, FlatMeshesHaveUniformTexelDensity) {
                        triangleArea(glm::dvec3(p.positions[a]), glm::dvec3(p.positions[b]), glm::dvec3(p.positions[c])));
     }
     if (!flat) continue;  // spheres: equal-angle charts, nearly but not exactly uniform
+    ++checked;
     const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
     EXPECT_LT(*hi / *lo, 1.001) << p.name;
   }
+  EXPECT_GE(checked, 10u);
 }
-
-INSTANTIATE_TEST_SUITE_P(Variants, LightmapUV, ::testing::Values(false, true),
-                         [](const auto& param) { return param.param ? "Draco" : "Plain"; });
 
 }  // namespace
 }  // namespace glim::sample::test
