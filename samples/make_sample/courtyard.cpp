@@ -99,13 +99,17 @@ class CourtyardBuilder {
     int piece = 0;
     auto place = [&](float from, float to, float bottom, float top, BoxFaces faces) {
       const int pieces = std::max(1, static_cast<int>(std::ceil((to - from) / kMaxPieceLength - 1e-3f)));
-      const float length = (to - from) / static_cast<float>(pieces);
+      // Whole millimetres, the last piece taking the remainder, so pieces meet without a crack.
+      const float length = std::round((to - from) / static_cast<float>(pieces) * 1000.0f) / 1000.0f;
+      float pieceFrom = from;
       for (int k = 0; k < pieces; ++k) {
+        const float pieceLength = k < pieces - 1 ? length : to - pieceFrom;
         BoxFaces f = faces;
         if (k > 0) f &= static_cast<BoxFaces>(~kFaceNegX);           // ends hidden against the next piece
         if (k < pieces - 1) f &= static_cast<BoxFaces>(~kFacePosX);
-        const int mesh = boxMesh("wall", {length, top - bottom, kWallThickness}, f, mat, true);
-        const float centreAlong = from + length * (static_cast<float>(k) + 0.5f);
+        const int mesh = boxMesh("wall", {pieceLength, top - bottom, kWallThickness}, f, mat, true);
+        const float centreAlong = pieceFrom + 0.5f * pieceLength;
+        pieceFrom += pieceLength;
         const glm::vec3 centre = run.start + along * centreAlong + kUp * (0.5f * (bottom + top));
         const int n = node(parent, std::string(run.name) + "_" + std::to_string(piece++), centre, mesh);
         at(n).rotation = rotation;
