@@ -1,0 +1,138 @@
+// The whole bake: a Level with lightmap pages, deterministic bytes, what is skipped,
+// and the gazebo asset (lightmapper.h's scene) baking without warnings.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../radiosity/bake_scenes.h"
+#include "cooker/bake/bake_level.h"
+#include "cooker/import/import.h"
+#include "cooker/pack/encode_level.h"
+#include "runtime/format/reader.h"
+
+namespace {
+
+using namespace glim;
+using namespace glim::cook;
+
+Scene courtyardLike() {
+  Scene s;
+  int grey = test::addMaterial(s, glm::vec3(0.6f));
+  int lamp = test::addMaterial(s, glm::vec3(0.6f), glm::vec3(4.0f));
+  test::addGround(s, 6.0f, grey);
+  test::addBox(s, {-1, 0, -1}, {1, 2, 1}, false, grey);
+  test::addBox(s, {2, 0, 2}, {2.5f, 0.5f, 2.5f}, false, lamp);
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(0.5f, 0.6f, 0.8f);
+  PunctualLight sun;
+  sun.type = PunctualType::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.4f, -1.0f, 0.3f));
+  sun.intensity = 3.0f;
+  s.lights.push_back(sun);
+  Instance dyn;  // a dynamic object: not lightmapped, not in the bake
+  dyn.mesh = 1;
+  dyn.dynamic = true;
+  dyn.transform[3] = glm::vec4(4, 0, 4, 1);
+  s.instances.push_back(dyn);
+  return s;
+}
+
+BakeOptions fastOptions() {
+  BakeOptions o;
+  o.cubeResolution = 8;
+  o.bounces = 2;
+  o.texelsPerMeter = 2.0f;
+  return o;
+}
+
+TEST(Bake, ProducesLightmapPagesAndLightmappedInstances) {
+  Scene s = courtyardLike();
+  BakeReport report;
+  auto level = bakeLevel(s, fastOptions(), report);
+  ASSERT_TRUE(level.ok()) << level.message();
+  ASSERT_EQ(level->lightmapPages.size(), 1u);
+  const auto& page = level->lightmapPages[0];
+  EXPECT_EQ(page.image0.size(), size_t(page.width) * page.height * 4);
+  EXPECT_TRUE(level->meta.bakedEffects & format::kBakedLightmap);
+  EXPECT_GT(level->meta.lumaMax, 0.0f);
+  size_t lightmapped = 0, dynamic = 0;
+  for (const auto& inst : level->instances) {
+    if (inst.lighting == format::InstanceLighting::Lightmapped) {
+      ++lightmapped;
+      EXPECT_EQ(inst.lightmapPage, 0u);
+      EXPECT_GT(inst.lightmapScaleOffset[0], 0.0f);
+    }
+    dynamic += inst.lighting == format::InstanceLighting::Dynamic;
+  }
+  EXPECT_EQ(lightmapped, 3u);
+  EXPECT_EQ(dynamic, 1u);
+  EXPECT_EQ(report.passes.size(), 3u);  // emitters + 2 bounces
+  EXPECT_GT(report.validTexels, 100u);
+  EXPECT_EQ(report.rays, report.passes[0].rays * 3);
+  // The level survives encoding and the validating reader.
+  auto bytes = pack::encodeLevel(*level);
+  ASSERT_TRUE(bytes.ok()) << bytes.message();
+  auto back = format::readLevel(bytes->data(), bytes->size(), "bake.glim");
+  ASSERT_TRUE(back.ok()) << back.message();
+  EXPECT_EQ(back->lightmapPages, level->lightmapPages);
+}
+
+TEST(Bake, LightmapBytesAreIdenticalForOneAndTwoThreads) {
+  Scene s = courtyardLike();
+  BakeOptions o = fastOptions();
+  o.quality = BakeQuality::High;  // jitter on
+  o.cubeResolution = 8;
+  o.threads = 1;
+  BakeReport r1, r2;
+  auto a = bakeLevel(s, o, r1);
+  o.threads = 2;
+  auto b = bakeLevel(s, o, r2);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto ea = pack::encodeLevel(*a), eb = pack::encodeLevel(*b);
+  ASSERT_TRUE(ea.ok() && eb.ok());
+  EXPECT_EQ(a->lightmapPages, b->lightmapPages);
+  EXPECT_EQ(*ea, *eb) << "the whole file, byte for byte";
+}
+
+TEST(Bake, NothingLightmappedSkipsTheLightmapAndSaysWhy) {
+  Scene s = courtyardLike();
+  for (auto& inst : s.instances) inst.lightmapped = false;
+  BakeReport report;
+  auto level = bakeLevel(s, fastOptions(), report);
+  ASSERT_TRUE(level.ok());
+  EXPECT_TRUE(level->lightmapPages.empty());
+  EXPECT_FALSE(level->meta.bakedEffects & format::kBakedLightmap);
+  ASSERT_FALSE(report.notes.empty());
+  EXPECT_NE(report.notes[0].find("nothing is lightmapped"), std::string::npos);
+}
+
+TEST(Bake, AbsurdOptionsAreRefusedWithAMessage) {
+  Scene s = courtyardLike();
+  BakeOptions o = fastOptions();
+  o.cubeResolution = 100000;
+  BakeReport report;
+  auto level = bakeLevel(s, o, report);
+  ASSERT_FALSE(level.ok());
+  EXPECT_NE(level.message().find("cube-res"), std::string::npos);
+}
+
+TEST(Bake, GazeboBakesWithoutWarnings) {
+  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
+  auto scene = importScene(path);
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  EXPECT_TRUE(scene->warnings.empty()) << scene->warnings.front();
+  BakeOptions o;
+  o.cubeResolution = 4;
+  o.bounces = 0;
+  o.texelsPerMeter = 40.0f;  // a coarse version of the 654² atlas, to keep the test short
+  BakeReport report;
+  auto level = bakeLevel(*scene, o, report);
+  ASSERT_TRUE(level.ok()) << level.message();
+  EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
+  for (const auto& [k, v] : level->meta.entries) EXPECT_NE(k, "warning") << v;
+  EXPECT_EQ(level->lightmapPages.size(), 1u);
+  EXPECT_GT(report.validTexels, 5000u);
+}
+
+}  // namespace
