@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample level: set up, build, generate the courtyard level,
-# inspect it, cook it for every target, verify the cooked files, and report device capabilities.
+# inspect it, bake it for every target, verify the cooked files, and report device capabilities.
 # Outputs go to out/ (or $GLIM_OUT).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,9 +23,16 @@ step "inspect"
 "$bin/glimcook" inspect "$out/courtyard/courtyard.gltf" | tee "$out/courtyard-inspect.txt"
 "$bin/glimcook" inspect "$out/courtyard/courtyard-draco.gltf" --json > "$out/courtyard-draco-inspect.json"
 
-for target in ios mac pc; do
-  step "cook for $target"
-  "$bin/glimcook" pack "$out/courtyard/courtyard.gltf" -o "$out/courtyard-$target.glim" --target "$target"
+# Draft quality keeps the demo to a few minutes on two cores; drop it for the default bake.
+quality="${GLIM_QUALITY:-draft}"
+step "bake for pc (quality $quality, with --dump)"
+"$bin/glimcook" bake "$out/courtyard/courtyard.gltf" -o "$out/courtyard-pc.glim" --target pc \
+  --quality "$quality" --dump "$out/courtyard-dump"
+"$bin/glimcook" verify "$out/courtyard-pc.glim"
+for target in ios mac; do
+  step "bake for $target (quality $quality)"
+  "$bin/glimcook" bake "$out/courtyard/courtyard.gltf" -o "$out/courtyard-$target.glim" --target "$target" \
+    --quality "$quality"
   "$bin/glimcook" verify "$out/courtyard-$target.glim"
 done
 
@@ -36,4 +43,6 @@ echo "importer report:          $out/courtyard-inspect.txt"
 for target in ios mac pc; do
 echo "cooked level ($target):      $out/courtyard-$target.glim"
 done
+echo "bake dump (EXR/PNG):      $out/courtyard-dump/page0/"
 echo "device capabilities:      $out/device-gles2.txt, $out/device-gl3.json"
+echo "(rendering the cooked level headless comes with the runtime renderer, not built yet)"
