@@ -146,5 +146,11 @@
 #define glQueryCounter GLIM_GL_CALL(glQueryCounter)
 #define glGetQueryObjectuiv GLIM_GL_CALL(glGetQueryObjectuiv)
 #define glGetQueryObjectui64v GLIM_GL_CALL(glGetQueryObjectui64v)
+#define glGenQueriesEXT GLIM_GL_CALL(glGenQueriesEXT)
+#define glDeleteQueriesEXT GLIM_GL_CALL(glDeleteQueriesEXT)
+#define glBeginQueryEXT GLIM_GL_CALL(glBeginQueryEXT)
+#define glEndQueryEXT GLIM_GL_CALL(glEndQueryEXT)
+#define glQueryCounterEXT GLIM_GL_CALL(glQueryCounterEXT)
+#define glGetQueryObjectui64vEXT GLIM_GL_CALL(glGetQueryObjectui64vEXT)
 #define glDebugMessageCallback GLIM_GL_CALL(glDebugMessageCallback)
 // clang-format on

@@ -50,3 +50,10 @@
 // EXT_texture_filter_anisotropic (core GL 4.6 as GL_TEXTURE_MAX_ANISOTROPY)
 #define GL_TEXTURE_MAX_ANISOTROPY_EXT 0x84FE
 #define GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT 0x84FF
+
+// EXT_disjoint_timer_query (same values as ARB_timer_query)
+#define GL_TIME_ELAPSED_EXT 0x88BF
+#define GL_TIMESTAMP_EXT 0x8E28
+#define GL_QUERY_RESULT_EXT 0x8866
+#define GL_QUERY_RESULT_AVAILABLE_EXT 0x8867
+#define GL_GPU_DISJOINT_EXT 0x8FBB

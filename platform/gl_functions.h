@@ -154,6 +154,13 @@
   X(PFNGLQUERYCOUNTERPROC, glQueryCounter, Gl3)                                \
   X(PFNGLGETQUERYOBJECTUIVPROC, glGetQueryObjectuiv, Gl3)                      \
   X(PFNGLGETQUERYOBJECTUI64VPROC, glGetQueryObjectui64v, Gl3)                  \
+  /* the same on ES 2.0 through EXT_disjoint_timer_query (core types, EXT names) */ \
+  X(PFNGLGENQUERIESPROC, glGenQueriesEXT, Opt)                                 \
+  X(PFNGLDELETEQUERIESPROC, glDeleteQueriesEXT, Opt)                           \
+  X(PFNGLBEGINQUERYPROC, glBeginQueryEXT, Opt)                                 \
+  X(PFNGLENDQUERYPROC, glEndQueryEXT, Opt)                                     \
+  X(PFNGLQUERYCOUNTERPROC, glQueryCounterEXT, Opt)                             \
+  X(PFNGLGETQUERYOBJECTUI64VPROC, glGetQueryObjectui64vEXT, Opt)               \
   /* KHR_debug (core in GL 4.3 / ES 3.2), used when ContextOptions::debug */   \
   X(PFNGLDEBUGMESSAGECALLBACKPROC, glDebugMessageCallback, Opt)
 // clang-format on

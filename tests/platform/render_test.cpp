@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 
+#include "platform/device_caps.h"
 #include "platform/gl.h"
 #include "tests/platform/gl_test_support.h"
 #include "tests/platform/provider_cases.h"
@@ -72,6 +73,37 @@ TEST_P(RenderPerProvider, ClearAndTriangleReadBack) {
   EXPECT_NEAR(covered, kSize * kSize / 2, kSize);
 
   glDeleteProgram(program);
+  test::destroyTarget(target);
+}
+
+// GPU timing through the table: core names on GL3, EXT names on ES.
+TEST_P(RenderPerProvider, TimerQueryMeasuresDrawing) {
+  GLIM_CONTEXT_OR_SKIP(context, GetParam());
+  const DeviceCaps caps = queryDeviceCaps();
+  if (!caps.ext.EXT_disjoint_timer_query) GTEST_SKIP() << "no timer queries on this context";
+  const bool core = caps.api == Api::GL3;
+  auto genQueries = core ? glGenQueries : glGenQueriesEXT;
+  auto beginQuery = core ? glBeginQuery : glBeginQueryEXT;
+  auto endQuery = core ? glEndQuery : glEndQueryEXT;
+  auto getResult = core ? glGetQueryObjectui64v : glGetQueryObjectui64vEXT;
+  auto deleteQueries = core ? glDeleteQueries : glDeleteQueriesEXT;
+
+  test::ColorTarget target = test::makeRgba8Target(256, 256);
+  ASSERT_NE(target.framebuffer, 0u);
+  GLuint query = 0;
+  genQueries(1, &query);
+  beginQuery(GL_TIME_ELAPSED_EXT, query);
+  for (int i = 0; i < 8; ++i) {
+    glClearColor(float(i) / 8.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  endQuery(GL_TIME_ELAPSED_EXT);
+  GLuint64 nanoseconds = 0;
+  getResult(query, GL_QUERY_RESULT_EXT, &nanoseconds);  // waits for the result
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_GT(nanoseconds, 0u);
+  EXPECT_LT(nanoseconds, 60ull * 1000 * 1000 * 1000);
+  deleteQueries(1, &query);
   test::destroyTarget(target);
 }
 
