@@ -1,0 +1,160 @@
+// Capture throughput against raw Embree on the same rays: how close the capture
+// (ray generation, hit description, shading callback, SH projection) comes to the
+// practical limit of this machine. Run: build/bin/bench_capture [--benchmark_repetitions=5]
+// Scene: ../shared/assets/gazebo (lightmapper.h's) when present, else a synthetic box field.
+#include <benchmark/benchmark.h>
+#include <embree3/rtcore.h>
+
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include "cooker/capture/cube_sh.h"
+#include "cooker/capture/embree_capture.h"
+#include "cooker/import/import.h"
+
+namespace {
+
+using namespace glim::cook;
+
+const Scene& benchScene() {
+  static Scene scene = [] {
+    const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+    if (std::filesystem::exists(path)) {
+      auto s = importScene(path);
+      if (s.ok()) return std::move(*s);
+    }
+    Scene s;  // 400 boxes on a ground plane
+    Primitive p;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+    auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+      uint32_t base = uint32_t(p.positions.size());
+      p.positions.insert(p.positions.end(), {a, b, c, d});
+      for (uint32_t t : {0u, 1u, 2u, 0u, 2u, 3u}) p.indices.push_back(base + t);
+    };
+    quad({-25, 0, -25}, {-25, 0, 25}, {25, 0, 25}, {25, 0, -25});
+    for (int i = 0; i < 400; ++i) {
+      glm::vec3 lo(u(rng), 0, u(rng)), hi = lo + glm::vec3(1, 2, 1);
+      quad({lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z});
+      quad({lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z});
+      quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z});
+    }
+    Mesh m;
+    m.primitives.push_back(p);
+    s.meshes.push_back(m);
+    Instance inst;
+    inst.mesh = 0;
+    s.instances.push_back(inst);
+    return s;
+  }();
+  return scene;
+}
+
+// Points on the scene's triangles, normals from the triangles.
+std::vector<CapturePoint> benchPoints(size_t count) {
+  const Scene& s = benchScene();
+  std::vector<CapturePoint> pts;
+  std::mt19937 rng(9);
+  const Primitive& p = s.meshes[0].primitives[0];
+  std::uniform_int_distribution<size_t> tri(0, p.indices.size() / 3 - 1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  while (pts.size() < count) {
+    size_t t = tri(rng);
+    glm::vec3 a = p.positions[p.indices[t * 3]], b = p.positions[p.indices[t * 3 + 1]], c = p.positions[p.indices[t * 3 + 2]];
+    glm::vec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) <= 0.0f) continue;
+    float r1 = u(rng), r2 = u(rng);
+    if (r1 + r2 > 1.0f) { r1 = 1.0f - r1; r2 = 1.0f - r2; }
+    pts.push_back({a + r1 * (b - a) + r2 * (c - a), glm::normalize(n), false});
+  }
+  return pts;
+}
+
+constexpr int kCube = 16;
+constexpr size_t kPoints = 2000;
+
+void BM_Capture(benchmark::State& state) {
+  auto capture = makeEmbreeCapture(benchScene());
+  std::vector<CapturePoint> pts = benchPoints(kPoints);
+  CaptureOptions o;
+  o.cubeResolution = kCube;
+  o.threads = int(state.range(0));
+  RadianceFn fn = [](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
+  };
+  uint64_t rays = 0;
+  for (auto _ : state) {
+    CaptureResult r = (*capture)->capture(pts, fn, o);
+    rays += r.stats.rays;
+    benchmark::DoNotOptimize(r.sh.data());
+  }
+  state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+}
+
+// The same rays through bare rtcIntersect1 on one thread per worker, nothing else.
+void BM_RawEmbree(benchmark::State& state) {
+  const Scene& s = benchScene();
+  RTCDevice device = rtcNewDevice("threads=1");
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  const Primitive& p = s.meshes[0].primitives[0];
+  std::vector<float> v;
+  for (const auto& x : p.positions) v.insert(v.end(), {x.x, x.y, x.z});
+  v.push_back(0.0f);
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, v.data(), 0, 12, p.positions.size());
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, p.indices.data(), 0, 12, p.indices.size() / 3);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene);
+
+  std::vector<CapturePoint> pts = benchPoints(kPoints);
+  CubeLayout layout = makeCubeLayout(kCube);
+  const float offset = 1e-3f;
+  const bool stream = state.range(0) == 1;
+  uint64_t rays = 0;
+  for (auto _ : state) {
+    unsigned hits = 0;
+    for (const CapturePoint& pt : pts) {
+      glm::vec3 o = pt.position + pt.normal * offset;
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      std::vector<RTCRayHit> batch;
+      for (const glm::vec3& d : layout.centres) {
+        if (glm::dot(d, pt.normal) <= 0.0f) continue;
+        RTCRayHit rh{};
+        rh.ray.org_x = o.x; rh.ray.org_y = o.y; rh.ray.org_z = o.z;
+        rh.ray.dir_x = d.x; rh.ray.dir_y = d.y; rh.ray.dir_z = d.z;
+        rh.ray.tfar = std::numeric_limits<float>::infinity();
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        if (stream) {
+          batch.push_back(rh);
+        } else {
+          rtcIntersect1(scene, &ctx, &rh);
+          hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+          ++rays;
+        }
+      }
+      if (stream) {
+        rtcIntersect1M(scene, &ctx, batch.data(), unsigned(batch.size()), sizeof(RTCRayHit));
+        for (const auto& rh : batch) hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        rays += batch.size();
+      }
+    }
+    benchmark::DoNotOptimize(hits);
+  }
+  state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Capture)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RawEmbree)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
