@@ -75,9 +75,10 @@ int main(int argc, char** argv) {
       else if (v == "penner") conventions = {SkinConvention::Penner};
       else if (v != "both") return usage("--convention must be glim, penner or both");
     } else if ((a == "--ndotl" || a == "--curvature") && hasValue) {
-      const int n = std::atoi(argv[++i]);
-      if (n < 2 || n > 4096) return usage("sample counts must be in [2, 4096]");
-      (a == "--ndotl" ? lutOptions.ndotlSamples : lutOptions.curvatureSamples) = n;
+      char* end = nullptr;
+      const long n = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || n < 2 || n > 4096) return usage("sample counts must be integers in [2, 4096]");
+      (a == "--ndotl" ? lutOptions.ndotlSamples : lutOptions.curvatureSamples) = int(n);
     } else {
       return usage(("unknown or incomplete argument '" + a + "'").c_str());
     }

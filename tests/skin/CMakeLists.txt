@@ -1,6 +1,7 @@
 # Skin: LUT properties, hand fit vs DESIGN.md, automatic fit, GLSL op counts, mesh curvature.
 glim_add_test(test_skin_lut test_skin_lut.cpp)
 target_link_libraries(test_skin_lut PRIVATE glim_skin PkgConfig::OIIO)
+add_dependencies(test_skin_lut glim-skin-lut)  # the CLI test runs it
 
 glim_add_test(test_skin_fit test_skin_fit.cpp)
 target_link_libraries(test_skin_fit PRIVATE glim_skin)

@@ -182,6 +182,21 @@ TEST(SkinGlslOpCount, RejectsWhatItCannotCount) {
   EXPECT_FALSE(countGlslOps("float f(float a) { return a", "x").ok());
 }
 
+TEST(SkinGlslOpCount, SurvivesEveryTruncationOfTheGeneratedText) {
+  // Every prefix either counts or fails with a message; none hangs or crashes.
+  const std::string src = generateSkinGlsl(handFit(), "test");
+  size_t failures = 0;
+  for (size_t n = 0; n < src.size(); ++n) {
+    auto c = countGlslOps(src.substr(0, n), "prefix.glsl");
+    if (!c.ok()) {
+      ++failures;
+      EXPECT_EQ(c.message().rfind("prefix.glsl: line ", 0), 0u) << c.message();
+    }
+  }
+  EXPECT_GT(failures, src.size() / 2);
+  EXPECT_TRUE(countGlslOps(src, "full.glsl").ok());
+}
+
 TEST(SkinGlsl, FittedFormCostsNoMoreThanTheHandFit) {
   const SkinFit hand = handFit();
   for (const SkinFit* fit : {&fitted(SkinConvention::Glim).fit}) {

@@ -1,10 +1,13 @@
 // Properties of the pre-integrated skin terms and their LUT export.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <regex>
+
+#include <sys/wait.h>
 
 #include <unistd.h>
 
@@ -271,6 +274,32 @@ TEST_F(SkinLutExport, TablesAndErrors) {
   const Status badDir = writeDirectLutCsv(lut_, path("missing/d.csv"));
   ASSERT_FALSE(badDir.ok());
   EXPECT_NE(badDir.message().find("missing/d.csv"), std::string::npos);
+}
+
+TEST(SkinLutCli, WritesEveryFileAndFailsWithExitCode2) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("glim_skin_cli_" + std::to_string(::getpid()));
+  const std::string tool = GLIM_BIN_DIR "/glim-skin-lut";
+  const std::string quiet = " > " + (dir / "log.txt").string() + " 2>&1";
+  std::filesystem::create_directories(dir);
+  const std::string run = tool + " -o " + dir.string() + " --convention penner --ndotl 9 --curvature 5";
+  ASSERT_EQ(std::system((run + quiet).c_str()), 0);
+  for (const char* f : {"skin_direct_penner.exr", "skin_direct_penner.png", "skin_indirect_penner.exr",
+                        "skin_indirect_penner.png", "skin_direct_penner.csv", "skin_indirect_penner.csv",
+                        "skin_lut_penner.h", "skin_hand_fit.glsl", "skin_fit_penner.glsl",
+                        "skin_fit_report.md"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  }
+  auto exitCode = [&](const std::string& args) {
+    const int status = std::system((tool + args + quiet).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(exitCode(""), 2);
+  EXPECT_EQ(exitCode(" -o " + dir.string() + " --ndotl 1"), 2);
+  EXPECT_EQ(exitCode(" -o " + dir.string() + " --ndotl 9x"), 2);
+  EXPECT_EQ(exitCode(" -o " + dir.string() + " --convention mine"), 2);
+  EXPECT_EQ(exitCode(" -o /proc/glim-no-such-dir"), 2);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
