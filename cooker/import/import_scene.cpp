@@ -65,6 +65,7 @@ Result<Scene> importSceneFromMemory(const uint8_t* data, size_t size, const std:
   loader.SetFsCallbacks(tinygltf::FsCallbacks{fileExists, expandPath, readWholeFile, refuseWrite, &scope});
   detail::ImageDecodeState images;
   images.decode = opts.loadImages;
+  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);  // extras as written, see extrasFromJson
   loader.SetImageLoader(detail::decodeImageRgba8, &images);
 
   tinygltf::Model model;

@@ -13,6 +13,10 @@
 
 namespace glim::cook::detail {
 
+// An extras object as written in the file (tinygltf's own conversion drops
+// empty objects and arrays, and `"skin": {}` means something). "" -> null.
+tinygltf::Value extrasFromJson(const std::string& json);
+
 // The member `key` of an object, or nullptr when `v` is not an object or lacks it.
 const tinygltf::Value* member(const tinygltf::Value& v, const std::string& key);
 

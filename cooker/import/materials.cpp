@@ -130,7 +130,7 @@ Status readMaterial(const ImportContext& ctx, const tinygltf::Material& gm, size
   out.alphaCutoff = float(gm.alphaCutoff);
   out.doubleSided = gm.doubleSided;
 
-  auto skin = readMaterialExtras(gm.extras, ptr + "/extras/glim", ctx);
+  auto skin = readMaterialExtras(extrasFromJson(gm.extras_json_string), ptr + "/extras/glim", ctx);
   if (!skin) return ctx.prefixed(skin.error());
   out.skin = skin.value();
   return {};

@@ -122,7 +122,7 @@ Status importSceneGraph(const ImportContext& ctx) {
     if (model.scenes.size() > 1) ctx.warn("/scenes", "only scene " + std::to_string(sceneIndex) + " is imported");
     const auto& sc = model.scenes[size_t(sceneIndex)];
     roots = sc.nodes;
-    if (auto s = readSceneExtras(sc.extras, "/scenes/" + std::to_string(sceneIndex) + "/extras/glim", ctx); !s)
+    if (auto s = readSceneExtras(extrasFromJson(sc.extras_json_string), "/scenes/" + std::to_string(sceneIndex) + "/extras/glim", ctx); !s)
       return ctx.prefixed(s.error());
   } else {
     // No scenes: every node that is nobody's child is a root.
@@ -148,7 +148,7 @@ Status importSceneGraph(const ImportContext& ctx) {
     auto local = localTransform(ctx, n, el);
     if (!local) return local.error();
     const glm::mat4 world = cur.parent * local.value();
-    auto extras = readNodeExtras(n.extras, "/nodes/" + std::to_string(cur.node) + "/extras/glim", ctx);
+    auto extras = readNodeExtras(extrasFromJson(n.extras_json_string), "/nodes/" + std::to_string(cur.node) + "/extras/glim", ctx);
     if (!extras) return ctx.prefixed(extras.error());
     const bool dynamic = cur.dynamic || extras->dynamic;
 
