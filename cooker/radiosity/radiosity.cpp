@@ -151,6 +151,15 @@ class HitShader {
   bool emitters_;
 };
 
+}  // namespace
+
+struct FinalLighting {
+  BakePoints points;
+  RadianceField field;
+};
+
+namespace {
+
 bool hasEmissiveStaticGeometry(const Scene& scene) {
   for (const Instance& inst : scene.instances) {
     if (inst.dynamic || inst.mesh < 0) continue;
@@ -266,12 +275,40 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       out.notes.push_back("bounces auto: stopped at the " + std::to_string(options.maxPasses) + "-pass ceiling");
   }
 
+  {
+    // Final outgoing radiance of every bake point, for captures after the bake.
+    std::vector<glm::vec3> finalLo(pts.points.size());
+    for (size_t i = 0; i < pts.points.size(); ++i) {
+      glm::vec3 e = glm::max(math::shIrradiance(accumulated[i], pts.normals[i]), glm::vec3(0.0f));
+      if (hasSun) e += irradianceFrom(sunSamples[i], pts.normals[i]);
+      finalLo[i] = pts.materials[i].emission + pts.materials[i].albedo * kInvPi * e;
+    }
+    auto fin = std::make_shared<FinalLighting>();
+    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
+    fin->points = pts;
+    out.final = std::move(fin);
+  }
   for (size_t i = 0; i < pts.texelCount; ++i) {
     out.sh[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = accumulated[i];
     out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
   }
   for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses);
   return out;
+}
+
+RadianceFn finalRadiance(const Scene& scene, const AtlasLayout& atlas, const LightmapLighting& lighting) {
+  std::shared_ptr<const FinalLighting> fin = lighting.final;
+  if (!fin) {
+    // Nothing was baked: only the sky and the emitters shine.
+    return [&scene](const SurfaceHit& hit, const glm::vec3& dir) {
+      if (hit.kind == SurfaceHit::Kind::Miss) return skyRadiance(scene.sky, dir);
+      if (hit.kind == SurfaceHit::Kind::ShapeLight) return scene.shapeLights[size_t(hit.shapeLight)].radiance;
+      return glm::vec3(0.0f);
+    };
+  }
+  return [&scene, &atlas, fin](const SurfaceHit& hit, const glm::vec3& dir) {
+    return HitShader(scene, atlas, fin->points, fin->field, true)(hit, dir);
+  };
 }
 
 std::vector<std::vector<glm::vec3>> accumulatedIrradiance(const LightmapLighting& lighting, const TexelSet& texels) {

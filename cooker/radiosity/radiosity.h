@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ struct PassReport {
   double relativeGain = 0.0;  // energy / accumulated energy after the pass
 };
 
+struct FinalLighting;  // opaque: every bake point's final outgoing radiance, for later captures
+
 struct LightmapLighting {
   int pageSize = 0;
   std::vector<std::vector<math::Sh1Rgb>> sh;  // [page][texel] accumulated incoming radiance, dilated
@@ -54,12 +57,19 @@ struct LightmapLighting {
   std::vector<PassReport> passes;
   std::vector<std::string> notes;  // what was skipped and why
   uint64_t rays = 0;
+  std::shared_ptr<const FinalLighting> final;
 };
 
 float defaultNormalOffset(const Scene& scene);
 
 LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels,
                               const RadianceCapture& capture, const RadiosityOptions& options);
+
+// What a capture sees once the bake is done (the irradiance volume's probes): the sky and
+// emitters, and every static surface's final outgoing radiance, Le + albedo/π ·
+// (accumulated incoming light + the sun's direct light). `scene`, `atlas` and `lighting`
+// must outlive the returned function.
+RadianceFn finalRadiance(const Scene& scene, const AtlasLayout& atlas, const LightmapLighting& lighting);
 
 // Irradiance along a texel's normal of the accumulated lighting, for every texel ([page][texel]).
 std::vector<std::vector<glm::vec3>> accumulatedIrradiance(const LightmapLighting& lighting, const TexelSet& texels);
