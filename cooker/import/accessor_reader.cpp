@@ -9,8 +9,9 @@ namespace glim::cook::detail {
 namespace {
 
 // Accessors with no bufferView are all zeros (or sparse over zeros); their
-// size is not bounded by any data, so bound it here.
-constexpr size_t kMaxDatalessElements = size_t(1) << 24;
+// size is not bounded by any data, so bound it here (a million elements is
+// far beyond any sparse-only accessor a real level has).
+constexpr size_t kMaxDatalessElements = size_t(1) << 20;
 
 std::string accessorName(int a) { return "accessor " + std::to_string(a); }
 

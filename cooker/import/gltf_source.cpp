@@ -258,6 +258,8 @@ std::vector<uint8_t> makeGlb(const std::string& jsonText, const std::vector<uint
 Result<GltfSource> readGltfSource(const uint8_t* data, size_t size, const std::string& file,
                                   const std::string& baseDir) {
   const Checker c{file};
+  // tinygltf takes lengths as unsigned int; no level comes near this.
+  if (size > (size_t(1) << 31)) return c.fail("file", "larger than 2 GiB");
   GltfSource src;
   if (size >= 4 && readU32(data) == kGlbMagic) {
     auto glb = splitGlb(data, size, c);
