@@ -1,0 +1,115 @@
+#include "cooker/probes/probe_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace glim::cook {
+
+namespace {
+
+std::string sceneName(const Scene& scene) {
+  return scene.sourcePath.empty() ? "scene" : std::filesystem::path(scene.sourcePath).filename().string();
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+std::string vec(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+glm::ivec3 countsFor(const glm::vec3& extent, float spacing) {
+  glm::ivec3 c;
+  // Above 2^20 per axis the cap widens the spacing anyway; the clamp keeps the int in range.
+  for (int a = 0; a < 3; ++a) c[a] = int(std::min(std::floor(extent[a] / spacing), 1048576.0f)) + 1;
+  return c;
+}
+
+size_t product(const glm::ivec3& c) { return size_t(c.x) * size_t(c.y) * size_t(c.z); }
+
+}  // namespace
+
+Bounds probeLitBounds(const Scene& scene) {
+  Bounds b;
+  for (const Instance& inst : scene.instances) {
+    if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
+    if (inst.lightmapped && !inst.dynamic) continue;
+    for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives)
+      for (const glm::vec3& v : p.positions) b.extend(glm::vec3(inst.transform * glm::vec4(v, 1.0f)));
+  }
+  return b;
+}
+
+ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, float spacing, size_t maxProbes,
+                                bool* widened) {
+  const glm::vec3 extent = glm::max(max - min, glm::vec3(0.0f));
+  maxProbes = std::max<size_t>(maxProbes, 1);
+  glm::ivec3 counts = countsFor(extent, spacing);
+  bool wide = false;
+  while (product(counts) > maxProbes) {
+    // Jump by the cube root of the excess (exact for a cube), at least 1 %: flat boxes need more.
+    spacing *= std::max(1.01f, float(std::cbrt(double(product(counts)) / double(maxProbes))));
+    counts = countsFor(extent, spacing);
+    wide = true;
+  }
+  if (widened) *widened = wide;
+  ProbeGridLayout g;
+  g.spacing = glm::vec3(spacing);
+  g.counts = counts;
+  // Centred: the lattice's leftover (extent mod spacing) is split between both ends.
+  g.origin = (min + max) * 0.5f - glm::vec3(counts - 1) * spacing * 0.5f;
+  return g;
+}
+
+Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementOptions& options) {
+  const std::string name = sceneName(scene);
+  if (!(options.defaultSpacing > 0.0f) || !std::isfinite(options.defaultSpacing))
+    return makeError(name + ": probe spacing must be a positive number of metres, got " + num(options.defaultSpacing));
+  if (options.maxProbesPerGrid < 1) return makeError(name + ": probe cap per grid must be at least 1");
+
+  ProbePlacement out;
+  auto add = [&](const glm::vec3& lo, const glm::vec3& hi, float spacing, const std::string& what) {
+    bool widened = false;
+    ProbeGridLayout g = layoutProbeGrid(lo, hi, spacing, options.maxProbesPerGrid, &widened);
+    if (widened)
+      out.warnings.push_back(name + ": " + what + ": spacing " + num(spacing) + " m would need more than " +
+                             std::to_string(options.maxProbesPerGrid) + " probes; widened to " + num(g.spacing.x) +
+                             " m");
+    out.notes.push_back("probes: " + what + ": " + std::to_string(g.counts.x) + "x" + std::to_string(g.counts.y) +
+                        "x" + std::to_string(g.counts.z) + " probes, spacing " + num(g.spacing.x) + " m, from " +
+                        vec(g.origin));
+    out.grids.push_back(g);
+  };
+
+  if (!scene.probeVolumes.empty()) {
+    for (size_t i = 0; i < scene.probeVolumes.size(); ++i) {
+      const ProbeVolume& v = scene.probeVolumes[i];
+      const std::string what = "probe volume " + std::to_string(i);
+      if (!finite(v.min) || !finite(v.max) || glm::any(glm::greaterThan(v.min, v.max)))
+        return makeError(name + ": " + what + ": min " + vec(v.min) + " and max " + vec(v.max) +
+                         " are not a finite box with min <= max");
+      if (!(v.spacing > 0.0f) || !std::isfinite(v.spacing))
+        return makeError(name + ": " + what + ": spacing must be a positive number of metres, got " + num(v.spacing));
+      add(v.min, v.max, v.spacing, what);
+    }
+    return out;
+  }
+
+  const Bounds b = probeLitBounds(scene);
+  if (b.empty) {
+    out.notes.push_back("probes: skipped, no probe volume given and no dynamic or probe-lit static content");
+    return out;
+  }
+  if (!finite(b.min) || !finite(b.max))
+    return makeError(name + ": probe-lit content has non-finite vertex positions; cannot place probes");
+  const glm::vec3 margin(options.defaultSpacing * 0.5f);
+  add(b.min - margin, b.max + margin, options.defaultSpacing, "default volume around probe-lit content");
+  return out;
+}
+
+}  // namespace glim::cook

@@ -1,0 +1,54 @@
+// Where the irradiance-volume probes go (docs/probes.md "Placement"): a regular
+// lattice per box — the scene's extras.glim.probes boxes, or by default one box
+// around the content the probes light (static meshes without lightmap UVs and
+// dynamic objects), grown by half a spacing on every side.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "cooker/import/scene.h"
+#include "platform/result.h"
+
+namespace glim::cook {
+
+struct ProbeGridLayout {
+  glm::vec3 origin{0.0f};   // position of probe (0, 0, 0)
+  glm::vec3 spacing{2.0f};  // metres between neighbours, per axis (> 0)
+  glm::ivec3 counts{1};     // probes per axis (>= 1)
+
+  size_t probeCount() const { return size_t(counts.x) * size_t(counts.y) * size_t(counts.z); }
+  // Probe `index` in x-fastest order, as format::ProbeGrid stores them.
+  glm::ivec3 cell(size_t index) const {
+    return {int(index % size_t(counts.x)), int(index / size_t(counts.x) % size_t(counts.y)),
+            int(index / (size_t(counts.x) * size_t(counts.y)))};
+  }
+  glm::vec3 position(size_t index) const { return origin + glm::vec3(cell(index)) * spacing; }
+};
+
+struct ProbePlacementOptions {
+  float defaultSpacing = 2.0f;               // metres, for the default box (scene boxes carry their own)
+  size_t maxProbesPerGrid = 64 * 64 * 64;    // beyond it the spacing widens (warned)
+};
+
+struct ProbePlacement {
+  std::vector<ProbeGridLayout> grids;
+  std::vector<std::string> notes;     // where the grids came from, or why there are none
+  std::vector<std::string> warnings;  // spacings widened to respect the cap
+};
+
+// World bounds of the static instances without a lightmap and of the dynamic instances.
+Bounds probeLitBounds(const Scene& scene);
+
+// The lattice over [min, max]: floor(extent/spacing) + 1 probes per axis, centred in
+// the box; spacing widened (uniformly) until the count is at most maxProbes.
+ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, float spacing, size_t maxProbes,
+                                bool* widened = nullptr);
+
+// Errors name the scene file and the probe volume (non-finite box, spacing <= 0).
+Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementOptions& options);
+
+}  // namespace glim::cook
