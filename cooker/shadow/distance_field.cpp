@@ -174,7 +174,8 @@ Result<ShadowDistanceField> bakeShadowDistanceField(const Scene& scene, const Te
           const glm::vec3 target = points[k * perTexel + s] + squares[k].normal * options.normalOffset;
           const glm::vec3 d = target - origin;
           const float len = glm::length(d);
-          rays[k * perTexel + s] = {origin, d / len, len};
+          // A grid point on the centre itself (odd S) sees itself: a zero-length, never-blocked ray.
+          rays[k * perTexel + s] = len > 1e-6f ? ShadowRay{origin, d / len, len} : ShadowRay{origin, squares[k].normal, 0.0f};
         }
       }
       std::vector<uint8_t> blocked = capture->occluded(rays, options.threads);

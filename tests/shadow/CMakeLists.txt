@@ -1,0 +1,2 @@
+glim_add_test(test_shadow test_shadow_edge.cpp test_shadow_cases.cpp test_static_shadow_math.cpp)
+target_link_libraries(test_shadow PRIVATE glim_shadow glim_atlas glim_texels glim_capture)
