@@ -7,3 +7,9 @@ target_link_libraries(test_probes_sampling PRIVATE glim_probes glim_math glim_gl
 
 glim_add_test(test_probes_bake test_probe_bake.cpp)
 target_link_libraries(test_probes_bake PRIVATE glim_probes glim_radiosity glim_atlas glim_texels glim_capture)
+
+# Cost of one run-time lookup (the renderer does one per dynamic object per frame); not run by ctest.
+if(GLIM_BENCHMARKS)
+  glim_add_executable(bench_probes_sampling bench_probe_sampling.cpp)
+  target_link_libraries(bench_probes_sampling PRIVATE glim_math glim_glm benchmark::benchmark)
+endif()

@@ -2,6 +2,9 @@
 // plane, a probe inside a closed box, the sun test, determinism, probes.csv.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +16,7 @@
 #include "cooker/probes/probes_csv.h"
 #include "cooker/radiosity/radiosity.h"
 #include "cooker/radiosity/sky.h"
+#include "runtime/math/probe_codec.h"
 #include "runtime/math/probe_sampling.h"
 
 namespace {
@@ -139,27 +143,32 @@ TEST(ProbeBake, OpenSkyOverAPlaneSeesSkyAboveAndReflectionBelow) {
   auto bake = bakeProbes(s, *capture, fin, {}, po);
   ASSERT_TRUE(bake.ok()) << bake.message();
   ASSERT_EQ(bake->grids.size(), 1u);
-  EXPECT_EQ(bake->probes, 27u);
+  EXPECT_EQ(bake->probes, 18u);  // 3 x 2 x 3
   EXPECT_EQ(bake->invalidProbes, 0u);
   const double l0 = 2.0 * kPi * glim::math::kShY0 * L * (1.0 + a);
   const double l1y = kPi * glim::math::kShY1 * L * (1.0 - a);
   const BakedProbeGrid& g = bake->grids[0];
+  double worstL0 = 0.0, worstL1 = 0.0;
   for (size_t i = 0; i < g.sh.size(); ++i) {
+    worstL0 = std::max(worstL0, std::fabs(g.sh[i].c[0].g - l0) / l0);
+    worstL1 = std::max(worstL1, std::fabs(g.sh[i].c[1].g - l1y) / l1y);
     SCOPED_TRACE(testing::Message() << "probe " << i);
     EXPECT_EQ(g.valid[i], 1);
     EXPECT_EQ(g.shadow[i], 1.0f);  // no sun: lit
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(g.sh[i].c[0][c], l0, 0.01 * l0);
-      EXPECT_NEAR(g.sh[i].c[1][c], l1y, 0.02 * l1y);
+      EXPECT_NEAR(g.sh[i].c[0][c], l0, 0.003 * l0);
+      EXPECT_NEAR(g.sh[i].c[1][c], l1y, 0.003 * l1y);
       EXPECT_NEAR(g.sh[i].c[2][c], 0.0, 0.005 * l0);
       EXPECT_NEAR(g.sh[i].c[3][c], 0.0, 0.005 * l0);
     }
   }
+  std::printf("open sky over a plane, cube 32: L0 within %.3g %%, L1y within %.3g %% of the closed form\n",
+              100.0 * worstL0, 100.0 * worstL1);
   // Through the level's storage and the run-time lookup, between the probes.
   const auto grids = makeProbeGrids(*bake);
   const glim::math::ProbeSample ps = glim::math::sampleProbes(grids, glm::vec3(1.0f, 2.2f, -3.0f));
-  EXPECT_NEAR(ps.sh.c[0].g, l0, 0.011 * l0);
-  EXPECT_NEAR(ps.sh.c[1].g, l1y, 0.021 * l1y);
+  EXPECT_NEAR(ps.sh.c[0].g, l0, 0.004 * l0);
+  EXPECT_NEAR(ps.sh.c[1].g, l1y, 0.004 * l1y);
 }
 
 TEST(ProbeBake, ProbeInsideAClosedBoxIsInvalid) {

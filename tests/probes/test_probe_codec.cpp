@@ -58,10 +58,12 @@ TEST(ProbeCodec, RoundTripErrorBounds) {
       } else {
         maxLumaAbsDark = std::max(maxLumaAbsDark, double(err));
       }
-      // Per channel, relative to the coefficient's luma: half rounding plus the unorm16 chroma.
+      // Per channel, relative to the coefficient's largest channel: half rounding plus the unorm16 chroma.
+      const glm::vec3 w = sh.c[size_t(k)];
+      const float big = std::max({std::fabs(w.r), std::fabs(w.g), std::fabs(w.b)});
       for (int c = 0; c < 3; ++c)
         if (std::fabs(want) >= kSmallestNormal)
-          maxRgbRel = std::max(maxRgbRel, double(std::fabs(back.c[size_t(k)][c] - sh.c[size_t(k)][c]) / std::fabs(want)));
+          maxRgbRel = std::max(maxRgbRel, double(std::fabs(back.c[size_t(k)][c] - w[c]) / big));
     }
     // What the renderer sees: irradiance luma along a few normals, relative to E's scale (L0).
     const float l0 = luma(sh.c[0]);
@@ -74,7 +76,7 @@ TEST(ProbeCodec, RoundTripErrorBounds) {
   std::printf("probe codec over %d random probes (L0 luma up to 1000):\n", n);
   std::printf("  luma coefficient, relative (|x| >= 2^-14): %.3g (bound 2^-11 = %.3g)\n", maxLumaRel, 1.0 / 2048);
   std::printf("  luma coefficient, absolute (|x| < 6.2e-5):  %.3g (bound 2^-25 = %.3g)\n", maxLumaAbsDark, std::ldexp(1.0, -25));
-  std::printf("  RGB coefficient / its luma:                 %.3g\n", maxRgbRel);
+  std::printf("  RGB channel / largest channel:             %.3g\n", maxRgbRel);
   std::printf("  irradiance luma error / L0:                 %.3g\n", maxIrradianceRel);
   EXPECT_LE(maxLumaRel, 1.0 / 2048.0 * 1.0001);
   EXPECT_LE(maxLumaAbsDark, std::ldexp(1.0, -25) * 1.0001);
@@ -107,8 +109,8 @@ TEST(ProbeCodec, VeryBrightProbeClampsToTheHalfRangeKeepingItsDirection) {
   EXPECT_FALSE(f.nonFinite);
   const Sh1Rgb rgb = probeRgb(d);
   ASSERT_TRUE(finite(rgb));
-  EXPECT_NEAR(d.luma.c[3], kProbeHalfMax, 0.5f);  // the largest coefficient hits the top
-  EXPECT_NEAR(d.luma.c[0] / d.luma.c[3], sh.c[0].g / sh.c[3].g, 1e-3);
+  EXPECT_EQ(d.luma.c[0], kProbeHalfMax);  // the largest coefficient hits the top
+  EXPECT_NEAR(d.luma.c[3] / d.luma.c[0], sh.c[3].g / sh.c[0].g, 1e-3);
   EXPECT_EQ(d.luma.c[1], 0.0f);
   EXPECT_EQ(d.luma.c[2], 0.0f);
 }

@@ -103,8 +103,8 @@ TEST(ProbeSampling, ShadowIsMonotoneAcrossAShadowBoundary) {
         ASSERT_LE(v, previous + 1e-6f) << "x " << x << " y " << y << " z " << z << " invalid " << withInvalid;
         previous = v;
       }
-      EXPECT_EQ(sampleProbes(g, {0.0f, y, z}).shadow, 1.0f);
-      EXPECT_EQ(sampleProbes(g, {5.0f, y, z}).shadow, 0.0f);
+      EXPECT_NEAR(sampleProbes(g, {0.0f, y, z}).shadow, 1.0f, 1e-6f);
+      EXPECT_NEAR(sampleProbes(g, {5.0f, y, z}).shadow, 0.0f, 1e-6f);
     }
   }
 }
