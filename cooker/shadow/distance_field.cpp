@@ -138,10 +138,12 @@ Result<ShadowDistanceField> bakeShadowDistanceField(const Scene& scene, const Te
   }
   stats.texels = order.size();
 
-  // Chunks of texels bound the memory of the per-sample arrays (S² · chunk).
-  constexpr size_t kChunk = 8192;
+  // Chunks of texels bound the per-sample arrays (S² · chunk) to a few MiB that stay in the
+  // allocator between chunks (fresh large allocations cost page faults that dominated here).
+  constexpr size_t kChunk = 1024;
   std::vector<glm::vec3> points, normals;
   std::vector<uint8_t> state, centreLit, lit;
+  std::vector<ShadowRay> rays;
   for (size_t c0 = 0; c0 < order.size(); c0 += kChunk) {
     const size_t count = std::min(kChunk, order.size() - c0);
     std::vector<Square> squares(count);
@@ -167,7 +169,7 @@ Result<ShadowDistanceField> bakeShadowDistanceField(const Scene& scene, const Te
     centreLit.assign(lit.begin() + ptrdiff_t(count * perTexel), lit.end());
 
     if (options.clipHiddenSamples) {
-      std::vector<ShadowRay> rays(count * perTexel);
+      rays.resize(count * perTexel);
       for (size_t k = 0; k < count; ++k) {
         const glm::vec3 origin = squares[k].centre + squares[k].normal * options.normalOffset;
         for (size_t s = 0; s < perTexel; ++s) {

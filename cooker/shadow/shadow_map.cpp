@@ -37,15 +37,29 @@ void rasterise(const LightTriangle& t, int size, int rowBegin, int rowEnd, float
   auto edge = [sign](const glm::vec3& p, const glm::vec3& q, float x, float y) {
     return sign * ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x));
   };
+  auto inside = [&](float cx, float cy) {
+    return edge(a, b, cx, cy) >= 0.0f && edge(b, c, cx, cy) >= 0.0f && edge(c, a, cx, cy) >= 0.0f;
+  };
   for (int y = y0; y <= y1; ++y) {
     const float cy = float(y) + 0.5f;
-    float* row = depth.data() + size_t(y) * size_t(size);
-    for (int x = x0; x <= x1; ++x) {
-      const float cx = float(x) + 0.5f;
-      if (edge(a, b, cx, cy) < 0.0f || edge(b, c, cx, cy) < 0.0f || edge(c, a, cx, cy) < 0.0f) continue;
-      const float z = a.z + gx * (cx - a.x) + gy * (cy - a.y) + bias;
-      row[x] = std::min(row[x], z);
+    // The covered span of a convex triangle on this row: solve each edge for x, then settle
+    // the two ends with the exact test so the span is exactly the inside texels.
+    float lo = float(x0), hi = float(x1);
+    const glm::vec3* v[4] = {&a, &b, &c, &a};
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 &p = *v[k], &q = *v[k + 1];
+      const float slope = -sign * (q.y - p.y);  // d edge / dx
+      const float at0 = edge(p, q, 0.5f, cy);   // edge at the centre of column 0
+      if (slope > 0.0f) lo = std::max(lo, std::floor(-at0 / slope) - 1.0f);
+      else if (slope < 0.0f) hi = std::min(hi, std::ceil(-at0 / slope) + 1.0f);
+      else if (at0 < 0.0f) hi = lo - 1.0f;
     }
+    int xs = std::max(x0, int(lo)), xe = std::min(x1, int(hi));
+    while (xs <= xe && !inside(float(xs) + 0.5f, cy)) ++xs;
+    while (xe >= xs && !inside(float(xe) + 0.5f, cy)) --xe;
+    float* row = depth.data() + size_t(y) * size_t(size);
+    const float rowDepth = a.z + gy * (cy - a.y) + bias;
+    for (int x = xs; x <= xe; ++x) row[x] = std::min(row[x], rowDepth + gx * (float(x) + 0.5f - a.x));
   }
 }
 
