@@ -13,3 +13,9 @@ if(GLIM_BENCHMARKS)
   glim_add_executable(bench_probes_sampling bench_probe_sampling.cpp)
   target_link_libraries(bench_probes_sampling PRIVATE glim_math glim_glm benchmark::benchmark)
 endif()
+
+# The probe stage timed on a real level (import, lightmap for the final lighting, probes).
+if(GLIM_BENCHMARKS)
+  glim_add_executable(bench_probes_bake bench_probe_bake.cpp)
+  target_link_libraries(bench_probes_bake PRIVATE glim_probes glim_import glim_radiosity glim_atlas glim_texels glim_capture)
+endif()
