@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <glm/gtx/component_wise.hpp>
+
 namespace glim::cook {
 
 namespace {
@@ -51,9 +53,12 @@ ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, floa
   maxProbes = std::max<size_t>(maxProbes, 1);
   glm::ivec3 counts = countsFor(extent, spacing);
   bool wide = false;
-  while (product(counts) > maxProbes) {
+  auto tooMany = [&] { return product(counts) > maxProbes || glm::any(glm::greaterThan(counts, glm::ivec3(kMaxProbesPerAxis))); };
+  while (tooMany()) {
     // Jump by the cube root of the excess (exact for a cube), at least 1 %: flat boxes need more.
-    spacing *= std::max(1.01f, float(std::cbrt(double(product(counts)) / double(maxProbes))));
+    const double excess = std::max(double(product(counts)) / double(maxProbes),
+                                   double(glm::compMax(counts)) / double(kMaxProbesPerAxis));
+    spacing *= std::max(1.01f, float(std::cbrt(excess)));
     counts = countsFor(extent, spacing);
     wide = true;
   }

@@ -29,6 +29,9 @@ struct ProbeGridLayout {
   glm::vec3 position(size_t index) const { return origin + glm::vec3(cell(index)) * spacing; }
 };
 
+// The level format's limit per axis (docs/format.md, PROB records).
+constexpr int kMaxProbesPerAxis = 65536;
+
 struct ProbePlacementOptions {
   float defaultSpacing = 2.0f;               // metres, for the default box (scene boxes carry their own)
   size_t maxProbesPerGrid = 64 * 64 * 64;    // beyond it the spacing widens (warned)
@@ -44,7 +47,8 @@ struct ProbePlacement {
 Bounds probeLitBounds(const Scene& scene);
 
 // The lattice over [min, max]: floor(extent/spacing) + 1 probes per axis, centred in
-// the box; spacing widened (uniformly) until the count is at most maxProbes.
+// the box; spacing widened (uniformly) until the count is at most maxProbes and no
+// axis has more than kMaxProbesPerAxis.
 ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, float spacing, size_t maxProbes,
                                 bool* widened = nullptr);
 

@@ -99,6 +99,15 @@ TEST(ProbeGrid, CapWidensTheSpacingAndWarns) {
   EXPECT_NE(p->warnings[0].find("big.gltf: probe volume 0"), std::string::npos) << p->warnings[0];
 }
 
+TEST(ProbeGrid, NoAxisExceedsTheFormatsLimit) {
+  bool widened = false;
+  const ProbeGridLayout g = layoutProbeGrid(glm::vec3(0.0f), glm::vec3(1000.0f, 0.0f, 0.0f), 0.001f, 10000000, &widened);
+  EXPECT_TRUE(widened);
+  EXPECT_LE(g.counts.x, kMaxProbesPerAxis);
+  EXPECT_GT(g.counts.x, kMaxProbesPerAxis / 2);
+  EXPECT_EQ(g.counts.y, 1);
+}
+
 TEST(ProbeGrid, BadVolumesAreErrorsNamingTheFileAndVolume) {
   Scene s;
   s.sourcePath = "/levels/court.gltf";
