@@ -1,7 +1,9 @@
 // Static-shadow bake benchmark: time and edge error of the DF bake for shadow-map
 // resolutions × grid sizes, against the ray-traced reference (Mode::Rays) and the analytic
 // edge of tests/shadow/shadow_scenes.h's plate. Prints a markdown table (docs/static-shadow.md).
-//   bench_shadow [--runs N] [--threads N] [--half-size METRES]
+// With --level, also a real level: map and DF times, DF against rays, and what one Embree
+// ray per map texel would cost instead of the rasteriser.
+//   bench_shadow [--runs N] [--threads N] [--half-size METRES] [--level FILE.gltf]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <functional>
 
+#include "cooker/import/import.h"
 #include "tests/shadow/shadow_scenes.h"
 
 namespace {
@@ -47,17 +50,86 @@ double maxDifferenceMm(const TexelSet& texels, const ShadowDistanceField& a, con
   return worst;
 }
 
+int benchLevel(const std::string& path, int runs, int threads) {
+  auto imported = importScene(path);
+  if (!imported) {
+    std::fprintf(stderr, "%s\n", imported.message().c_str());
+    return 2;
+  }
+  Scene& s = *imported;
+  if (!s.sun()) addSun(s, {0.3f, -1.0f, 0.2f});
+  AtlasOptions ao;
+  ao.texelsPerMeter = s.texelsPerMeter.value_or(4.0f);
+  auto atlas = packAtlas(s, ao);
+  if (!atlas) {
+    std::fprintf(stderr, "%s\n", atlas.message().c_str());
+    return 2;
+  }
+  TexelSet texels = rasterizeTexels(s, *atlas);
+  auto capture = makeEmbreeCapture(s);
+  if (!capture) {
+    std::fprintf(stderr, "%s\n", capture.message().c_str());
+    return 2;
+  }
+  size_t triangles = 0;
+  for (const Instance& inst : s.instances)
+    if (!inst.dynamic && inst.mesh >= 0)
+      for (const Primitive& p : s.meshes[size_t(inst.mesh)].primitives) triangles += p.triangleCount();
+  std::printf("\n%s: %zu static triangles, %zu valid texels on %d page(s) of %d², S = 8, %d run(s)\n\n", path.c_str(),
+              triangles, texels.stats().valid(), atlas->pageCount, atlas->pageSize, runs);
+  DistanceFieldOptions o;
+  o.threads = threads;
+  DistanceFieldOptions ro = o;
+  ro.mode = DistanceFieldOptions::Mode::Rays;
+  ShadowDistanceField reference;
+  const double raysMs = timeMs(runs, [&] { reference = *bakeShadowDistanceField(s, texels, nullptr, capture->get(), ro); });
+  std::printf("| mode | map | map ms | DF ms | rays traced | max abs(DF - rays) (mm) |\n|---|---|---|---|---|---|\n");
+  std::printf("| rays | - | - | %.0f | %llu | 0 |\n", raysMs, static_cast<unsigned long long>(reference.stats.rays));
+  for (int resolution : {1024, 2048, 4096, 8192}) {
+    ShadowMapOptions mo;
+    mo.resolution = resolution;
+    mo.threads = threads;
+    std::optional<ShadowMap> map;
+    const double mapMs = timeMs(runs, [&] {
+      map.reset();
+      map = *renderSunShadowMap(s, mo);
+    });
+    ShadowDistanceField df;
+    const double ms = timeMs(runs, [&] { df = *bakeShadowDistanceField(s, texels, &*map, capture->get(), o); });
+    std::printf("| map | %d | %.0f | %.0f | %llu | %.1f |\n", resolution, mapMs, ms,
+                static_cast<unsigned long long>(df.stats.rays), maxDifferenceMm(texels, df, reference, 0.5f * o.squareSize));
+    if (resolution == 2048) {
+      // The alternative map: one occlusion ray per texel centre (a lower bound: a depth map needs the hit distance).
+      std::vector<ShadowRay> rays;
+      rays.reserve(size_t(resolution) * size_t(resolution));
+      for (int y = 0; y < resolution; ++y)
+        for (int x = 0; x < resolution; ++x) {
+          const glm::vec2 uv = map->origin + (glm::vec2(float(x), float(y)) + 0.5f) * map->texelSize;
+          rays.push_back({map->right * uv.x + map->up * uv.y + map->direction * (map->depthOrigin - 1.0f), map->direction,
+                          1e30f});
+        }
+      const double rayMapMs = timeMs(runs, [&] { (void)(*capture)->occluded(rays, threads); });
+      std::printf("| (one Embree occlusion ray per map texel) | %d | %.0f | - | %zu | - |\n", resolution, rayMapMs,
+                  rays.size());
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 3, threads = 0;
   float halfSize = 12.0f;
+  std::string level;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--half-size")) halfSize = float(std::atof(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--level")) level = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: bench_shadow [--runs N] [--threads N] [--half-size METRES]\n");
+      std::fprintf(stderr, "usage: bench_shadow [--runs N] [--threads N] [--half-size METRES] [--level FILE.gltf]\n");
       return 2;
     }
   }
@@ -151,5 +223,5 @@ int main(int argc, char** argv) {
                 r.max, r.diffMm);
     std::fflush(stdout);
   }
-  return 0;
+  return level.empty() ? 0 : benchLevel(level, runs, threads);
 }
