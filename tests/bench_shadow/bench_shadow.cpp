@@ -50,6 +50,31 @@ double maxDifferenceMm(const TexelSet& texels, const ShadowDistanceField& a, con
   return worst;
 }
 
+// DF against the reference on a real level: over texels facing the sun (n·l > 0.05; the others get
+// no direct light at run time), the share further apart than `tolerance` metres, and the worst (mm).
+struct Agreement {
+  double shareOver = 0.0, worstMm = 0.0;
+  glm::vec3 worstAt{0.0f};
+};
+Agreement agreement(const TexelSet& texels, const ShadowDistanceField& a, const ShadowDistanceField& b, float half,
+                    glm::vec3 toSun, float tolerance) {
+  Agreement r;
+  size_t facing = 0, over = 0;
+  for (size_t pg = 0; pg < texels.pages.size(); ++pg)
+    for (size_t i = 0; i < texels.pages[pg].texels.size(); ++i) {
+      const LightmapTexel& t = texels.pages[pg].texels[i];
+      if (!t.valid() || glm::dot(t.geometricNormal, toSun) <= 0.05f) continue;
+      ++facing;
+      const float da = math::decodeShadowDistance(math::dequantiseShadowDf(a.pages[pg][i]), half);
+      const float db = math::decodeShadowDistance(math::dequantiseShadowDf(b.pages[pg][i]), half);
+      const float diff = std::fabs(da - db);
+      if (diff > tolerance) ++over;
+      if (diff * 1000.0 > r.worstMm) r.worstMm = diff * 1000.0, r.worstAt = t.position;
+    }
+  r.shareOver = facing ? double(over) / double(facing) : 0.0;
+  return r;
+}
+
 int benchLevel(const std::string& path, int runs, int threads) {
   auto imported = importScene(path);
   if (!imported) {
@@ -71,6 +96,10 @@ int benchLevel(const std::string& path, int runs, int threads) {
     std::fprintf(stderr, "%s\n", capture.message().c_str());
     return 2;
   }
+  BackFaceOptions bo;  // as the bake: texels inside geometry are invalid, dilated over
+  bo.threads = threads;
+  invalidateBackFacingTexels(texels, **capture, bo);
+  const glm::vec3 toSun = -glm::normalize(s.sun()->direction);
   size_t triangles = 0;
   for (const Instance& inst : s.instances)
     if (!inst.dynamic && inst.mesh >= 0)
@@ -83,8 +112,9 @@ int benchLevel(const std::string& path, int runs, int threads) {
   ro.mode = DistanceFieldOptions::Mode::Rays;
   ShadowDistanceField reference;
   const double raysMs = timeMs(runs, [&] { reference = *bakeShadowDistanceField(s, texels, nullptr, capture->get(), ro); });
-  std::printf("| mode | map | map ms | DF ms | rays traced | max abs(DF - rays) (mm) |\n|---|---|---|---|---|---|\n");
-  std::printf("| rays | - | - | %.0f | %llu | 0 |\n", raysMs, static_cast<unsigned long long>(reference.stats.rays));
+  std::printf("| mode | map | map ms | DF ms | rays traced | sun-facing texels off the reference by > 2 map texels + 4 mm | worst (mm) |\n"
+              "|---|---|---|---|---|---|---|\n");
+  std::printf("| rays | - | - | %.0f | %llu | 0 | 0 |\n", raysMs, static_cast<unsigned long long>(reference.stats.rays));
   for (int resolution : {1024, 2048, 4096, 8192}) {
     ShadowMapOptions mo;
     mo.resolution = resolution;
@@ -94,10 +124,19 @@ int benchLevel(const std::string& path, int runs, int threads) {
       map.reset();
       map = *renderSunShadowMap(s, mo);
     });
-    ShadowDistanceField df;
-    const double ms = timeMs(runs, [&] { df = *bakeShadowDistanceField(s, texels, &*map, capture->get(), o); });
-    std::printf("| map | %d | %.0f | %.0f | %llu | %.1f |\n", resolution, mapMs, ms,
-                static_cast<unsigned long long>(df.stats.rays), maxDifferenceMm(texels, df, reference, 0.5f * o.squareSize));
+    const float tolerance = 2.0f * map->texelSize + 0.004f;
+    for (bool clip : {true, false}) {
+      DistanceFieldOptions mo8 = o;
+      mo8.clipHiddenSamples = clip;
+      ShadowDistanceField df;
+      const double ms = timeMs(runs, [&] {
+        df = *bakeShadowDistanceField(s, texels, &*map, clip ? capture->get() : nullptr, mo8);
+      });
+      Agreement ag = agreement(texels, df, reference, 0.5f * o.squareSize, toSun, tolerance);
+      std::printf("| map%s | %d | %.0f | %.0f | %llu | %.2f %% | %.0f at (%.2f, %.2f, %.2f) |\n", clip ? "" : ", no clipping",
+                  resolution, mapMs, ms, static_cast<unsigned long long>(df.stats.rays), 100.0 * ag.shareOver, ag.worstMm,
+                  ag.worstAt.x, ag.worstAt.y, ag.worstAt.z);
+    }
     if (resolution == 2048) {
       // The alternative map: one occlusion ray per texel centre (a lower bound: a depth map needs the hit distance).
       std::vector<ShadowRay> rays;
