@@ -92,7 +92,10 @@ Result<ProbeBake> bakeProbes(const Scene& scene, const RadianceCapture& capture,
   std::vector<float> shadow;
   if (sunVisibility) {
     shadow.resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i) shadow[i] = std::clamp(sunVisibility(positions[i]), 0.0f, 1.0f);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const float v = sunVisibility(positions[i]);
+      shadow[i] = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;  // a broken test darkens nothing
+    }
   } else {
     shadow = traceSunVisibility(scene, capture, positions, co.normalOffset, options.threads);
     bake.rays += scene.sun() ? points.size() : 0;

@@ -19,7 +19,8 @@
 namespace glim::cook {
 
 // Static sun visibility at a world position, in [0, 1] (1 = lit). Called from one
-// thread, probe by probe in index order. Empty = a ray towards the sun per probe.
+// thread, probe by probe in index order; values are clamped, NaN counts as lit.
+// Empty = a ray towards the sun per probe (traceSunVisibility).
 using SunVisibilityFn = std::function<float(const glm::vec3& position)>;
 
 struct ProbeBakeOptions {

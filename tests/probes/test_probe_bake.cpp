@@ -236,10 +236,10 @@ TEST(ProbeBake, SunVisibilityByRayOrByTheCallersTest) {
   std::vector<glm::vec3> asked;
   auto byCallback = bakeProbes(s, *capture, skyOnly(s), [&](const glm::vec3& p) {
     asked.push_back(p);
-    return p.x > 0.0f ? 0.25f : 2.0f;
+    return p.x > 2.0f ? std::nanf("") : p.x > 0.0f ? 0.25f : 2.0f;
   }, po);
   ASSERT_TRUE(byCallback.ok());
-  EXPECT_EQ(byCallback->grids[0].shadow, (std::vector<float>{1.0f, 1.0f, 0.25f, 0.25f}));
+  EXPECT_EQ(byCallback->grids[0].shadow, (std::vector<float>{1.0f, 1.0f, 0.25f, 1.0f}));
   ASSERT_EQ(asked.size(), 4u);
   EXPECT_EQ(asked[3], glm::vec3(3.0f, 1.0f, 0.0f));
 }
