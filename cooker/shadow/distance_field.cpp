@@ -72,24 +72,23 @@ struct EdgePair {
   glm::vec2 lit, shadowed;
 };
 
-// Distance from the origin to the boundary through the edge points: to the line through the
-// two nearest when they are neighbours along one boundary, else to the nearest.
-float boundaryDistance(std::vector<glm::vec2>& points, float step) {
-  if (points.empty()) return std::numeric_limits<float>::infinity();
-  std::sort(points.begin(), points.end(), [](glm::vec2 a, glm::vec2 b) {
-    float la = glm::dot(a, a), lb = glm::dot(b, b);
-    return la != lb ? la < lb : (a.x != b.x ? a.x < b.x : a.y < b.y);
-  });
-  const glm::vec2 p1 = points[0];
-  float best = glm::length(p1);
-  for (size_t k = 1; k < points.size(); ++k) {
-    const glm::vec2 d = points[k] - p1;
-    const float len = glm::length(d);
-    if (len < 1e-3f * step) continue;   // the same crossing seen from two pairs
-    if (len > 2.0f * step) break;       // not a neighbour on the same boundary
-    const float line = std::fabs(d.x * p1.y - d.y * p1.x) / len;
-    best = std::min(best, line);
-    break;
+// Distance from the origin (the texel) to the boundary through the edge points: the points are
+// joined to every other within 1.5 grid steps (neighbouring crossings along one boundary are at most
+// one step apart), and the distance is to the nearest of those segments (or lone points). A straight
+// edge becomes a chain of segments across the square, exact up to the bisection; at a corner the chain
+// cuts it by a chord at most 1.5 steps long — never an unbounded line through two points.
+float boundaryDistance(const std::vector<glm::vec2>& points, float step) {
+  float best = std::numeric_limits<float>::infinity();
+  const float join = 1.5f * step;
+  for (size_t a = 0; a < points.size(); ++a) {
+    best = std::min(best, glm::length(points[a]));
+    for (size_t b = a + 1; b < points.size(); ++b) {
+      const glm::vec2 d = points[b] - points[a];
+      const float len2 = glm::dot(d, d);
+      if (len2 > join * join || len2 < 1e-12f) continue;
+      const float t = std::clamp(-glm::dot(points[a], d) / len2, 0.0f, 1.0f);
+      best = std::min(best, glm::length(points[a] + t * d));
+    }
   }
   return best;
 }

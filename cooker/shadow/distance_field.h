@@ -1,8 +1,8 @@
 // The distance-field static shadow per lightmap texel (docs/static-shadow.md): an S×S
 // grid of points on a square perpendicular to the texel normal, centred on the texel, is
 // tested against the sun; the signed distance from the centre to the nearest lit/shadow
-// boundary (sub-grid: each lit/shadow neighbour pair is bisected, then the distance is
-// taken to the line through the two nearest boundary points) is normalised with
+// boundary (sub-grid: each lit/shadow neighbour pair is bisected, the boundary points are
+// joined into short segments and the distance taken to the nearest) is normalised with
 // math::encodeShadowDistance, quantised to 8 bits and dilated like the lighting.
 #pragma once
 
