@@ -7,6 +7,9 @@
 #include "cooker/capture/embree_capture.h"
 #include "cooker/encode/encode_lightmap.h"
 #include "cooker/pack/target_profile.h"
+#include "cooker/probes/bake_probes.h"
+#include "cooker/probes/encode_probes.h"
+#include "cooker/probes/probes_csv.h"
 #include "cooker/report/image_file.h"
 #include "cooker/texels/texels.h"
 
@@ -116,86 +119,121 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
     level.meta.entries.emplace_back(key, value);
   };
 
-  if (atlas->entries.empty()) {
-    report.notes.push_back("lightmap: skipped, nothing is lightmapped (no static instance has TEXCOORD_1)");
-    setMeta("lighting", "not baked: no static instance has lightmap UVs (TEXCOORD_1)");
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return level;
-  }
-
   auto capture = makeEmbreeCapture(scene);
   if (!capture) return makeError(name + ": " + capture.message());
   timer.done("ray-tracing scene");
 
-  TexelSet texels = rasterizeTexels(scene, *atlas);
-  BackFaceOptions bo;
-  bo.threads = options.threads;
-  bo.normalOffset = defaultNormalOffset(scene);
-  invalidateBackFacingTexels(texels, **capture, bo);
-  TexelStats ts = texels.stats();
-  report.texels = ts.covered + ts.conservative + ts.invalid;
-  report.validTexels = ts.valid();
-  report.invalidTexels = ts.invalid;
-  report.conservativeTexels = ts.conservative;
-  timer.done("texels");
+  const int cubeResolution = options.cubeResolution > 0 ? options.cubeResolution
+                             : options.quality == BakeQuality::Draft ? 16
+                             : options.quality == BakeQuality::High  ? 64
+                                                                     : 32;
+  report.cubeResolution = cubeResolution;
+  LightmapLighting lighting;
+  TexelSet texels;
+  EncodedLightmap encoded;
+  const bool lightmapped = !atlas->entries.empty();
+  if (!lightmapped) {
+    report.notes.push_back("lightmap: skipped, nothing is lightmapped (no static instance has TEXCOORD_1)");
+    setMeta("lighting", "not baked: no static instance has lightmap UVs (TEXCOORD_1)");
+  } else {
+    texels = rasterizeTexels(scene, *atlas);
+    BackFaceOptions bo;
+    bo.threads = options.threads;
+    bo.normalOffset = defaultNormalOffset(scene);
+    invalidateBackFacingTexels(texels, **capture, bo);
+    TexelStats ts = texels.stats();
+    report.texels = ts.covered + ts.conservative + ts.invalid;
+    report.validTexels = ts.valid();
+    report.invalidTexels = ts.invalid;
+    report.conservativeTexels = ts.conservative;
+    timer.done("texels");
 
-  RadiosityOptions ro;
-  ro.cubeResolution = options.cubeResolution > 0 ? options.cubeResolution
-                      : options.quality == BakeQuality::Draft ? 16
-                      : options.quality == BakeQuality::High  ? 64
-                                                              : 32;
-  ro.autoEpsilon = options.quality == BakeQuality::Draft ? 1e-2 : options.quality == BakeQuality::High ? 1e-4 : 1e-3;
-  ro.jitter = options.quality == BakeQuality::High;
-  ro.bounces = options.bounces;
-  ro.threads = options.threads;
+    RadiosityOptions ro;
+    ro.cubeResolution = cubeResolution;
+    ro.autoEpsilon = options.quality == BakeQuality::Draft ? 1e-2 : options.quality == BakeQuality::High ? 1e-4 : 1e-3;
+    ro.jitter = options.quality == BakeQuality::High;
+    ro.bounces = options.bounces;
+    ro.threads = options.threads;
+    if (options.progress)
+      ro.progress = [&](int pass, size_t done, size_t all) {
+        options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
+      };
+    lighting = bakeLightmap(scene, *atlas, texels, **capture, ro);
+    for (const std::string& n : lighting.notes) report.notes.push_back(n);
+    report.passes = lighting.passes;
+    report.rays = lighting.rays;
+    timer.done("radiosity");
+
+    encoded = encodeLightmap(lighting, texels);
+    report.maxLuma = encoded.maxLuma;
+    report.clippedL0 = encoded.clippedL0;
+    report.clippedL1 = encoded.clippedL1;
+    for (const EncodedLightmapPage& p : encoded.pages) {
+      format::LightmapPage page;
+      page.width = page.height = uint32_t(p.size);
+      page.image0 = p.image0;
+      page.image1 = p.image1;
+      level.lightmapPages.push_back(std::move(page));
+    }
+    for (const AtlasEntry& e : atlas->entries) {
+      uint32_t li = levelInstanceOf[size_t(e.instance)];
+      if (li == format::kNone) continue;
+      format::Instance& inst = level.instances[li];
+      inst.lighting = format::InstanceLighting::Lightmapped;
+      inst.lightmapPage = uint32_t(e.page);
+      inst.lightmapScaleOffset = {e.scale.x, e.scale.y, e.offset.x, e.offset.y};
+    }
+    level.meta.bakedEffects |= format::kBakedLightmap;
+    level.meta.lumaMin = 0.0f;
+    level.meta.lumaMax = encoded.maxLuma;
+    level.meta.texelsPerMeter = ao.texelsPerMeter;
+    level.meta.bounceCount = lighting.passes.empty() ? 0u : uint32_t(lighting.passes.back().pass - 1);
+    setMeta("lighting", "baked: " + std::to_string(lighting.passes.size()) + " passes, cube " +
+                            std::to_string(cubeResolution) + ", " + std::to_string(report.validTexels) +
+                            " valid texels, luma range " + fmt(encoded.maxLuma));
+    std::string skipped;
+    for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
+    if (!skipped.empty()) setMeta("lightingNotes", skipped);
+    timer.done("encode");
+  }
+
+  // The irradiance volume, captured with the final lighting (sky and emitters alone when
+  // nothing was lightmapped), with a binary sun visibility per probe.
+  ProbeBakeOptions po;
+  po.cubeResolution = cubeResolution;
+  po.jitter = options.quality == BakeQuality::High;
+  po.threads = options.threads;
   if (options.progress)
-    ro.progress = [&](int pass, size_t done, size_t all) {
-      options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
-    };
-  report.cubeResolution = ro.cubeResolution;
-  LightmapLighting lighting = bakeLightmap(scene, *atlas, texels, **capture, ro);
-  for (const std::string& n : lighting.notes) report.notes.push_back(n);
-  report.passes = lighting.passes;
-  report.rays = lighting.rays;
-  timer.done("radiosity");
-
-  EncodedLightmap encoded = encodeLightmap(lighting, texels);
-  report.maxLuma = encoded.maxLuma;
-  report.clippedL0 = encoded.clippedL0;
-  report.clippedL1 = encoded.clippedL1;
-  for (const EncodedLightmapPage& p : encoded.pages) {
-    format::LightmapPage page;
-    page.width = page.height = uint32_t(p.size);
-    page.image0 = p.image0;
-    page.image1 = p.image1;
-    level.lightmapPages.push_back(std::move(page));
+    po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
+  auto probes = bakeProbes(scene, **capture, finalRadiance(scene, *atlas, lighting), {}, po);
+  if (!probes) return makeError(name + ": " + probes.message());
+  for (const std::string& n : probes->notes) report.notes.push_back(n);
+  for (const std::string& w : probes->warnings) report.warnings.push_back(name + ": " + w);
+  report.probes = probes->probes;
+  report.invalidProbes = probes->invalidProbes;
+  report.rays += probes->rays;
+  ProbeEncodeStats probeStats;
+  level.probeGrids = makeProbeGrids(*probes, &probeStats);
+  if (!probeStats.warning().empty()) report.warnings.push_back(name + ": " + probeStats.warning());
+  if (!level.probeGrids.empty()) {
+    level.meta.bakedEffects |= format::kBakedProbes;
+    setMeta("probes", "baked: " + std::to_string(probes->probes) + " probes in " +
+                          std::to_string(level.probeGrids.size()) + " grid(s), " +
+                          std::to_string(probes->invalidProbes) + " invalid, sun visibility by ray per probe");
+  } else {
+    setMeta("probes", "not baked: no probe volume given and no dynamic or probe-lit static content");
   }
-  for (const AtlasEntry& e : atlas->entries) {
-    uint32_t li = levelInstanceOf[size_t(e.instance)];
-    if (li == format::kNone) continue;
-    format::Instance& inst = level.instances[li];
-    inst.lighting = format::InstanceLighting::Lightmapped;
-    inst.lightmapPage = uint32_t(e.page);
-    inst.lightmapScaleOffset = {e.scale.x, e.scale.y, e.offset.x, e.offset.y};
-  }
-  level.meta.bakedEffects |= format::kBakedLightmap;
-  level.meta.lumaMin = 0.0f;
-  level.meta.lumaMax = encoded.maxLuma;
-  level.meta.texelsPerMeter = ao.texelsPerMeter;
-  level.meta.bounceCount = lighting.passes.empty() ? 0u : uint32_t(lighting.passes.back().pass - 1);
-  setMeta("lighting", "baked: " + std::to_string(lighting.passes.size()) + " passes, cube " +
-                          std::to_string(ro.cubeResolution) + ", " + std::to_string(report.validTexels) +
-                          " valid texels, luma range " + fmt(encoded.maxLuma));
-  setMeta("probes", "not baked: the irradiance-volume bake is not built yet");
+  timer.done("probes");
   if (scene.sun())
     setMeta("staticShadow", "not baked: sun direction kept; the distance-field bake is not built yet");
-  std::string skipped;
-  for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
-  if (!skipped.empty()) setMeta("lightingNotes", skipped);
-  timer.done("encode");
 
   if (!options.dumpDir.empty()) {
-    if (auto s = dump(options.dumpDir, lighting, texels, encoded); !s) return s.error();
+    std::error_code ec;
+    std::filesystem::create_directories(options.dumpDir, ec);
+    if (ec) return makeError(options.dumpDir + ": cannot create: " + ec.message());
+    if (lightmapped)
+      if (auto st = dump(options.dumpDir, lighting, texels, encoded); !st) return st.error();
+    if (auto st = writeProbesCsv(options.dumpDir + "/probes.csv", *probes); !st) return st.error();
     timer.done("dump");
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -45,6 +45,7 @@ struct BakeReport {
   double seconds = 0.0;
   float maxLuma = 0.0f;
   size_t clippedL0 = 0, clippedL1 = 0;
+  size_t probes = 0, invalidProbes = 0;
   std::vector<PassReport> passes;
   std::vector<BakeStage> stages;
   std::vector<std::string> notes;     // what was skipped and why

@@ -155,14 +155,15 @@ int runBake(int argc, char** argv) {
   for (const auto& p : report.passes)
     std::printf("  pass %d: %.2f s, %llu rays, adds %.3g%% of the accumulated energy\n", p.pass, p.seconds,
                 static_cast<unsigned long long>(p.rays), p.relativeGain * 100.0);
+  std::printf("  probes: %zu (%zu invalid) in %zu grid(s)\n", report.probes, report.invalidProbes, level->probeGrids.size());
   std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
               report.clippedL1);
-  for (const auto& n : report.notes) std::printf("  skipped: %s\n", n.c_str());
+  for (const auto& n : report.notes) std::printf("  note: %s\n", n.c_str());
   std::printf("  time:");
   for (const auto& s : report.stages) std::printf(" %s %.2f s;", s.name.c_str(), s.seconds);
   double radiositySeconds = 0.0;
   for (const auto& s : report.stages)
-    if (s.name == "radiosity") radiositySeconds = s.seconds;
+    if (s.name == "radiosity" || s.name == "probes") radiositySeconds += s.seconds;
   std::printf(" total %.2f s\n  rays: %llu, %.2f Mrays/s\n", report.seconds, static_cast<unsigned long long>(report.rays),
               radiositySeconds > 0 ? double(report.rays) / radiositySeconds * 1e-6 : 0.0);
   if (!options.dumpDir.empty()) std::printf("  dump: %s\n", options.dumpDir.c_str());

@@ -3,6 +3,3 @@
 glim_add_library(glim_probes probe_grid.cpp bake_probes.cpp encode_probes.cpp probes_csv.cpp)
 target_link_libraries(glim_probes PUBLIC glim_capture glim_radiosity glim_format glim_math glim_glm)
 
-# The run-time probe lookup is runtime code (runtime/math/probe_sampling.cpp) and belongs
-# to glim_math; it is attached here until runtime/math/CMakeLists.txt lists it itself.
-target_sources(glim_math PRIVATE ${PROJECT_SOURCE_DIR}/runtime/math/probe_sampling.cpp)

@@ -68,7 +68,11 @@ TEST(Bake, ProducesLightmapPagesAndLightmappedInstances) {
   EXPECT_EQ(dynamic, 1u);
   EXPECT_EQ(report.passes.size(), 3u);  // emitters + 2 bounces
   EXPECT_GT(report.validTexels, 100u);
-  EXPECT_EQ(report.rays, report.passes[0].rays * 3);
+  EXPECT_GT(report.rays, report.passes[0].rays * 3) << "lightmap passes plus the probes";
+  // The dynamic object calls for an irradiance volume around it.
+  ASSERT_FALSE(level->probeGrids.empty());
+  EXPECT_TRUE(level->meta.bakedEffects & format::kBakedProbes);
+  EXPECT_GT(report.probes, 0u);
   // The level survives encoding and the validating reader.
   auto bytes = pack::encodeLevel(*level);
   ASSERT_TRUE(bytes.ok()) << bytes.message();
@@ -104,6 +108,8 @@ TEST(Bake, NothingLightmappedSkipsTheLightmapAndSaysWhy) {
   EXPECT_FALSE(level->meta.bakedEffects & format::kBakedLightmap);
   ASSERT_FALSE(report.notes.empty());
   EXPECT_NE(report.notes[0].find("nothing is lightmapped"), std::string::npos);
+  // Probes still light the (now probe-lit) statics and the dynamic object, from the sky.
+  EXPECT_FALSE(level->probeGrids.empty());
 }
 
 TEST(Bake, AbsurdOptionsAreRefusedWithAMessage) {
