@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/embree_capture.h"
@@ -11,6 +12,9 @@
 #include "cooker/probes/encode_probes.h"
 #include "cooker/probes/probes_csv.h"
 #include "cooker/report/image_file.h"
+#include "cooker/shadow/distance_field.h"
+#include "cooker/shadow/shadow_map.h"
+#include "cooker/shadow/static_shadow_format.h"
 #include "cooker/texels/texels.h"
 
 namespace glim::cook {
@@ -128,6 +132,30 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
                              : options.quality == BakeQuality::High  ? 64
                                                                      : 32;
   report.cubeResolution = cubeResolution;
+
+  // The whole-level shadow map from the sun: the distance field's and the probes' static shadow.
+  std::optional<ShadowMap> shadowMap;
+  DistanceFieldOptions dfo;
+  dfo.mode = options.staticShadowRays ? DistanceFieldOptions::Mode::Rays : DistanceFieldOptions::Mode::ShadowMap;
+  dfo.threads = options.threads;
+  if (scene.sun()) {
+    ShadowMapOptions mo;
+    mo.resolution = options.shadowMapResolution > 0 ? options.shadowMapResolution
+                    : options.quality == BakeQuality::Draft ? 4096 : 8192;
+    mo.threads = options.threads;
+    auto map = renderSunShadowMap(scene, mo);
+    if (map) {
+      shadowMap = std::move(*map);
+      timer.done("shadow map");
+    } else {
+      report.notes.push_back("static shadow: skipped, " + map.message());
+    }
+  } else {
+    report.notes.push_back("static shadow: skipped, the scene has no directional light");
+  }
+  std::vector<std::vector<uint8_t>> shadowDf;
+  std::optional<ShadowDistanceField> distanceField;
+
   LightmapLighting lighting;
   TexelSet texels;
   EncodedLightmap encoded;
@@ -164,7 +192,23 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
     report.rays = lighting.rays;
     timer.done("radiosity");
 
-    encoded = encodeLightmap(lighting, texels);
+    if (shadowMap) {
+      auto df = bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
+                                        capture->get(), dfo);
+      if (!df) return df.error();
+      distanceField = std::move(*df);
+      shadowDf = distanceField->pages;
+      report.shadowEdgeTexels = distanceField->stats.edgeTexels;
+      describeStaticShadow(level.staticShadow, *shadowMap, dfo);
+      level.hasStaticShadow = true;
+      level.meta.bakedEffects |= format::kBakedStaticShadow;
+      setMeta("staticShadow", std::string("baked: distance field ") + std::to_string(dfo.gridSamples) + "x" +
+                                  std::to_string(dfo.gridSamples) + " samples on a " + fmt(dfo.squareSize) +
+                                  " m square per texel, tested against a " + std::to_string(shadowMap->size) +
+                                  "² shadow map" + (dfo.mode == DistanceFieldOptions::Mode::Rays ? " (reference mode: rays)" : ""));
+      timer.done("distance field");
+    }
+    encoded = encodeLightmap(lighting, texels, shadowDf);
     report.maxLuma = encoded.maxLuma;
     report.clippedL0 = encoded.clippedL0;
     report.clippedL1 = encoded.clippedL1;
@@ -205,7 +249,9 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
   po.threads = options.threads;
   if (options.progress)
     po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
-  auto probes = bakeProbes(scene, **capture, finalRadiance(scene, *atlas, lighting), {}, po);
+  SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
+  if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
+  auto probes = bakeProbes(scene, **capture, finalRadiance(scene, *atlas, lighting), sunVisible, po);
   if (!probes) return makeError(name + ": " + probes.message());
   for (const std::string& n : probes->notes) report.notes.push_back(n);
   for (const std::string& w : probes->warnings) report.warnings.push_back(name + ": " + w);
@@ -219,13 +265,13 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
     level.meta.bakedEffects |= format::kBakedProbes;
     setMeta("probes", "baked: " + std::to_string(probes->probes) + " probes in " +
                           std::to_string(level.probeGrids.size()) + " grid(s), " +
-                          std::to_string(probes->invalidProbes) + " invalid, sun visibility by ray per probe");
+                          std::to_string(probes->invalidProbes) + " invalid, static shadow from the sun's shadow map");
   } else {
     setMeta("probes", "not baked: no probe volume given and no dynamic or probe-lit static content");
   }
   timer.done("probes");
-  if (scene.sun())
-    setMeta("staticShadow", "not baked: sun direction kept; the distance-field bake is not built yet");
+  if (scene.sun() && !distanceField)
+    setMeta("staticShadow", "not baked for the lightmap (nothing is lightmapped); the probes carry the sun's shadow");
 
   if (!options.dumpDir.empty()) {
     std::error_code ec;
@@ -234,6 +280,10 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
     if (lightmapped)
       if (auto st = dump(options.dumpDir, lighting, texels, encoded); !st) return st.error();
     if (auto st = writeProbesCsv(options.dumpDir + "/probes.csv", *probes); !st) return st.error();
+    if (distanceField)
+      if (auto st = writeShadowDfPngs(options.dumpDir, *distanceField); !st) return st.error();
+    if (shadowMap)
+      if (auto st = writeShadowMapPng(options.dumpDir + "/shadowmap.png", *shadowMap); !st) return st.error();
     timer.done("dump");
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,8 @@ struct BakeOptions {
   int bounces = -1;            // -1 = auto
   float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
   int threads = 0;             // 0 = all cores
+  int shadowMapResolution = 0; // 0 = from quality (draft 4096, else 8192)
+  bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
   std::string dumpDir;         // "" = no dump
   // Called with a stage name and its progress in [0, 1]; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;
@@ -46,6 +48,7 @@ struct BakeReport {
   float maxLuma = 0.0f;
   size_t clippedL0 = 0, clippedL1 = 0;
   size_t probes = 0, invalidProbes = 0;
+  size_t shadowEdgeTexels = 0;
   std::vector<PassReport> passes;
   std::vector<BakeStage> stages;
   std::vector<std::string> notes;     // what was skipped and why

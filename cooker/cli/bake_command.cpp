@@ -22,7 +22,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: glimcook bake SCENE.gltf|.glb -o LEVEL.glim [--target ios|mac|pc] [--quality draft|default|high]\n"
-    "                     [--cube-res N] [--bounces N|auto] [--texels-per-meter T] [--threads N] [--dump DIR]\n";
+    "                     [--cube-res N] [--bounces N|auto] [--texels-per-meter T] [--threads N] [--dump DIR]\n"
+    "                     [--static-shadow map|rays] [--shadow-map-res N]\n";
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "glimcook bake: %s\n%s", why.c_str(), kUsage);
@@ -107,6 +108,15 @@ int runBake(int argc, char** argv) {
     } else if (a == "--threads") {
       const char* v = value();
       if (!v || !parseInt(v, 1, 4096, options.threads)) return usage("--threads must be an integer in [1, 4096]");
+    } else if (a == "--static-shadow") {
+      const char* v = value();
+      std::string m = v ? v : "";
+      if (m == "map") options.staticShadowRays = false;
+      else if (m == "rays") options.staticShadowRays = true;
+      else return usage("--static-shadow must be map or rays");
+    } else if (a == "--shadow-map-res") {
+      const char* v = value();
+      if (!v || !parseInt(v, 16, 16384, options.shadowMapResolution)) return usage("--shadow-map-res must be an integer in [16, 16384]");
     } else if (a == "--dump") {
       const char* v = value();
       if (!v) return usage("--dump needs a directory");
@@ -155,6 +165,9 @@ int runBake(int argc, char** argv) {
   for (const auto& p : report.passes)
     std::printf("  pass %d: %.2f s, %llu rays, adds %.3g%% of the accumulated energy\n", p.pass, p.seconds,
                 static_cast<unsigned long long>(p.rays), p.relativeGain * 100.0);
+  std::printf("  static shadow: %s, %zu texels near an edge\n",
+              (level->meta.bakedEffects & format::kBakedStaticShadow) ? "distance field baked" : "not baked",
+              report.shadowEdgeTexels);
   std::printf("  probes: %zu (%zu invalid) in %zu grid(s)\n", report.probes, report.invalidProbes, level->probeGrids.size());
   std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
               report.clippedL1);
