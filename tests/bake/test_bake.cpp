@@ -81,6 +81,42 @@ TEST(Bake, ProducesLightmapPagesAndLightmappedInstances) {
   EXPECT_EQ(back->lightmapPages, level->lightmapPages);
 }
 
+TEST(Bake, StaticShadowDistanceFieldFillsTheSpareChannel) {
+  Scene s = courtyardLike();
+  // Probes around the block, down to its shadow on the ground (the sun travels +x, +z).
+  s.probeVolumes.push_back({glm::vec3(-3.0f, 0.25f, -3.0f), glm::vec3(3.0f, 2.25f, 3.0f), 0.5f});
+  BakeOptions o = fastOptions();
+  o.shadowMapResolution = 1024;
+  BakeReport report;
+  auto level = bakeLevel(s, o, report);
+  ASSERT_TRUE(level.ok()) << level.message();
+  EXPECT_TRUE(level->meta.bakedEffects & format::kBakedStaticShadow);
+  EXPECT_EQ(level->staticShadow.shadowMapSize, 1024u);
+  EXPECT_GT(level->staticShadow.dfGridSamples, 0u);
+  // The 2 m block casts a shadow on the ground: the DF channel (image1.b) holds texels
+  // well inside the shadow, well inside the light, and some near the edge.
+  const auto& img = level->lightmapPages[0].image1;
+  size_t dark = 0, lit = 0, edge = 0;
+  for (size_t i = 0; i < img.size(); i += 4) {
+    dark += img[i + 2] < 32;
+    lit += img[i + 2] > 224;
+    edge += img[i + 2] > 96 && img[i + 2] < 160;
+  }
+  EXPECT_GT(dark, 10u);
+  EXPECT_GT(lit, 100u);
+  EXPECT_GT(edge, 5u);
+  EXPECT_GT(report.shadowEdgeTexels, 0u);
+  // Probes take their sun shadow from the same map: the block shades some of them.
+  size_t shadowed = 0, sunlit = 0;
+  for (const auto& g : level->probeGrids)
+    for (const auto& p : g.probes) {
+      shadowed += p.shadow < 128;
+      sunlit += p.shadow >= 128;
+    }
+  EXPECT_GT(shadowed, 0u);
+  EXPECT_GT(sunlit, shadowed);
+}
+
 TEST(Bake, LightmapBytesAreIdenticalForOneAndTwoThreads) {
   Scene s = courtyardLike();
   BakeOptions o = fastOptions();
