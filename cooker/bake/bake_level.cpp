@@ -44,6 +44,7 @@ std::string fmt(double v) {
 Status dump(const std::string& dir, const LightmapLighting& lighting, const TexelSet& texels,
             const EncodedLightmap& encoded) {
   std::error_code ec;
+  const std::vector<std::vector<glm::vec3>> acc = accumulatedIrradiance(lighting, texels);
   for (size_t pg = 0; pg < lighting.sh.size(); ++pg) {
     const std::string pageDir = dir + "/page" + std::to_string(pg);
     std::filesystem::create_directories(pageDir, ec);
@@ -56,7 +57,6 @@ Status dump(const std::string& dir, const LightmapLighting& lighting, const Texe
         for (int c = 0; c < 3; ++c) f[i * 3 + size_t(c)] = v[i][c];
       return f;
     };
-    std::vector<std::vector<glm::vec3>> acc = accumulatedIrradiance(lighting, texels);
     if (auto s = writeExr(pageDir + "/irradiance.exr", n, n, 3, rgb(acc[pg]), {"R", "G", "B"}); !s) return s;
     std::vector<float> sh(count * 12);
     std::vector<std::string> names;
