@@ -69,4 +69,19 @@ inline void addGround(cook::Scene& s, float h, int material) {
   s.instances.push_back(inst);
 }
 
+// A closed box with outward faces and no lightmap UVs: an occluder, not lightmapped.
+inline void addSolidBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi) {
+  cook::Primitive p;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 2; ++x) p.positions.push_back({x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z});
+  p.indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  cook::Mesh m;
+  m.primitives.push_back(p);
+  s.meshes.push_back(m);
+  cook::Instance inst;
+  inst.mesh = int(s.meshes.size() - 1);
+  s.instances.push_back(inst);
+}
+
 }  // namespace glim::test

@@ -3,10 +3,12 @@
 
 #include "cooker/capture/embree_capture.h"
 #include "cooker/texels/texels.h"
+#include "tests/radiosity/bake_scenes.h"
 
 namespace {
 
 using namespace glim::cook;
+using glim::test::addSolidBox;
 
 void addQuad(Scene& s, float w, float h, glm::vec3 at, std::vector<glm::vec2> uv1 = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
   Primitive p;
@@ -24,20 +26,6 @@ void addQuad(Scene& s, float w, float h, glm::vec3 at, std::vector<glm::vec2> uv
   s.instances.push_back(inst);
 }
 
-// A closed box with outward faces, not lightmapped (an occluder).
-void addSolidBox(Scene& s, glm::vec3 lo, glm::vec3 hi) {
-  Primitive p;
-  for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 2; ++y)
-      for (int x = 0; x < 2; ++x) p.positions.push_back({x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z});
-  p.indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
-  Mesh m;
-  m.primitives.push_back(p);
-  s.meshes.push_back(m);
-  Instance inst;
-  inst.mesh = int(s.meshes.size() - 1);
-  s.instances.push_back(inst);
-}
 
 TEST(Texels, AQuadFillsItsRectangleWithExactPositions) {
   Scene s;
