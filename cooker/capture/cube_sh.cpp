@@ -30,6 +30,7 @@ CubeLayout makeCubeLayout(int n) {
   const size_t count = size_t(6) * size_t(n) * size_t(n);
   layout.centres.resize(count);
   layout.weights.resize(count);
+  layout.solidAngles.resize(count);
   const double h = 2.0 / n;
   for (int face = 0; face < 6; ++face) {
     for (int j = 0; j < n; ++j) {
@@ -39,7 +40,8 @@ CubeLayout makeCubeLayout(int n) {
         size_t k = layout.index(face, i, j);
         glm::dvec3 c = cubeDirection(face, 0.5 * (s0 + s1), 0.5 * (t0 + t1));
         layout.centres[k] = glm::vec3(c);
-                double omega = areaElement(s1, t1) - areaElement(s0, t1) - areaElement(s1, t0) + areaElement(s0, t0);
+        double omega = areaElement(s1, t1) - areaElement(s0, t1) - areaElement(s1, t0) + areaElement(s0, t0);
+        layout.solidAngles[k] = omega;
         layout.weights[k] = {math::kShY0 * omega, math::kShY1 * c.y * omega, math::kShY1 * c.z * omega,
                              math::kShY1 * c.x * omega};
       }

@@ -22,6 +22,7 @@ struct CubeLayout {
   int n = 0;                                  // texels per face edge
   std::vector<glm::vec3> centres;             // unit direction through each texel centre, 6·n·n
   std::vector<std::array<double, 4>> weights; // Y_i(centre) · solid angle of each texel
+  std::vector<double> solidAngles;            // exact solid angle of each texel
   size_t texelCount() const { return centres.size(); }
   // Texel index of face f (0..5 = +X −X +Y −Y +Z −Z), column i, row j.
   size_t index(int face, int i, int j) const { return (size_t(face) * size_t(n) + size_t(j)) * size_t(n) + size_t(i); }

@@ -215,14 +215,68 @@ class EmbreeCapture final : public RadianceCapture {
     ids_[id] = int(geometries_.size() - 1);
   }
 
-  // The hemisphere sampler's rays of the strata k (row-major in rows × 3·rows) for which
-  // keep(k) holds, in k order; a stratum's ray does not depend on which others are kept.
+  // The rays of one point, in trace order: directions, the scalar weight of each (its SH
+  // weights are Y_i(direction) × weight) and the stratum or cube texel it samples.
+  struct PointRays {
+    std::vector<glm::vec3> dir;
+    std::vector<double> weight;
+    std::vector<uint32_t> cell;
+    void clear() {
+      dir.clear();
+      weight.clear();
+      cell.clear();
+    }
+    size_t size() const { return dir.size(); }
+  };
+
+  // Trace order of the R × 3R hemisphere strata or the N × N texels of a cube face: 4 × 4
+  // tiles, row-major inside a tile and from tile to tile. Neighbouring rays then point
+  // nearly the same way, so each 16-ray packet (or each run of a stream) stays coherent
+  // through Embree's BVH: 1.4× the rays/s of plain row-major order on the gazebo
+  // (docs/performance.md "Ray order").
+  static std::vector<uint32_t> tiledOrder(int rows, int cols) {
+    std::vector<uint32_t> order;
+    order.reserve(size_t(rows) * size_t(cols));
+    constexpr int kTile = 4;
+    for (int r0 = 0; r0 < rows; r0 += kTile)
+      for (int c0 = 0; c0 < cols; c0 += kTile)
+        for (int r = r0; r < std::min(rows, r0 + kTile); ++r)
+          for (int c = c0; c < std::min(cols, c0 + kTile); ++c) order.push_back(uint32_t(r * cols + c));
+    return order;
+  }
+
+  // Per-thread tables of the hemisphere sampler for one row count: strata in trace order and
+  // each column's centre angle.
+  struct HemisphereTables {
+    int rows = 0;
+    std::vector<uint32_t> order;
+    std::vector<glm::dvec2> column;  // cos, sin of each column's centre φ
+  };
+  static const HemisphereTables& hemisphereTables(int rows) {
+    thread_local HemisphereTables t;
+    if (t.rows != rows) {
+      const int cols = 3 * rows;
+      t.rows = rows;
+      t.order = tiledOrder(rows, cols);
+      t.column.resize(size_t(cols));
+      constexpr double kPi = 3.14159265358979323846;
+      for (int c = 0; c < cols; ++c) {
+        const double centre = 2.0 * kPi * (c + 0.5) / cols;
+        t.column[size_t(c)] = {std::cos(centre), std::sin(centre)};
+      }
+    }
+    return t;
+  }
+
+  // Appends the hemisphere sampler's rays of the strata k (row-major index in rows × 3·rows)
+  // for which keep(k) holds, in trace order; a stratum's ray does not depend on which
+  // others are kept.
   template <class Keep>
   static void hemisphereDirections(const CapturePoint& p, uint64_t pointHash, int rows, const Keep& keep,
-                                   std::vector<glm::vec3>& dirs, std::vector<std::array<double, 4>>& weights,
-                                   std::vector<size_t>* strata) {
+                                   PointRays& out) {
     const int cols = 3 * rows;
     const double m = double(rows) * double(cols);
+    const HemisphereTables& tables = hemisphereTables(rows);
     // Orthonormal basis about the normal (Duff et al. 2017), in double.
     const glm::dvec3 nrm = glm::normalize(glm::dvec3(p.normal));
     const double sign = std::copysign(1.0, nrm.z);
@@ -231,76 +285,78 @@ class EmbreeCapture final : public RadianceCapture {
     const glm::dvec3 t1(1.0 + sign * nrm.x * nrm.x * a, sign * b, -sign * nrm.x);
     const glm::dvec3 t2(b, sign + nrm.y * nrm.y * a, -nrm.y);
     constexpr double kPi = 3.14159265358979323846;
-    // φ = centre of the column + δ, |δ| ≤ π/cols: cos/sin of the centres once per point,
-    // of δ by Taylor series (error < 1e-9 for cols ≥ 24), not two libm calls per ray.
-    thread_local std::vector<glm::dvec2> column;
-    column.resize(size_t(cols));
-    for (int c = 0; c < cols; ++c) {
-      const double centre = 2.0 * kPi * (c + 0.5) / cols;
-      column[size_t(c)] = {std::cos(centre), std::sin(centre)};
-    }
+    // φ = centre of the column + δ, |δ| ≤ π/cols: cos/sin of δ by Taylor series (error
+    // < 1e-9 for cols ≥ 24), not two libm calls per ray.
     const bool series = cols >= 24;
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) {
-        const uint64_t k = uint64_t(r) * uint64_t(cols) + uint64_t(c);
-        if (!keep(size_t(k))) continue;
-        const glm::dvec2 j = hashToUnit2(splitmix64(pointHash ^ k));
-        const double xi1 = (r + j.x) / rows;
-        // Marginal of cosθ: density 1/2 + u on [0, 1], CDF (u + u²)/2.
-        const double u = 0.5 * (std::sqrt(1.0 + 8.0 * xi1) - 1.0);
-        const double sinT = std::sqrt(std::max(0.0, 1.0 - u * u));
-        const double delta = 2.0 * kPi * (j.y - 0.5) / cols;
-        double cd, sd;
-        if (series) {
-          const double d2 = delta * delta;
-          cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
-          sd = delta * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
-        } else {
-          cd = std::cos(delta);
-          sd = std::sin(delta);
-        }
-        const glm::dvec2 cs = column[size_t(c)];
-        const double cosPhi = cs.x * cd - cs.y * sd, sinPhi = cs.y * cd + cs.x * sd;
-        const glm::dvec3 d = u * nrm + sinT * (cosPhi * t1 + sinPhi * t2);
-        const double w = kPi / (m * (0.25 + 0.5 * u));  // 1 / (M·p(ω))
-        dirs.emplace_back(d);
-        weights.push_back({math::kShY0 * w, math::kShY1 * d.y * w, math::kShY1 * d.z * w, math::kShY1 * d.x * w});
-        if (strata) strata->push_back(size_t(k));
+    const size_t first = out.size();
+    out.dir.resize(first + tables.order.size());
+    out.weight.resize(out.dir.size());
+    out.cell.resize(out.dir.size());
+    size_t n = first;
+    for (const uint32_t k : tables.order) {
+      if (!keep(size_t(k))) continue;
+      const int r = int(k) / cols, c = int(k) % cols;
+      const glm::dvec2 j = hashToUnit2(splitmix64(pointHash ^ uint64_t(k)));
+      const double xi1 = (r + j.x) / rows;
+      // Marginal of cosθ: density 1/2 + u on [0, 1], CDF (u + u²)/2.
+      const double u = 0.5 * (std::sqrt(1.0 + 8.0 * xi1) - 1.0);
+      const double sinT = std::sqrt(std::max(0.0, 1.0 - u * u));
+      const double delta = 2.0 * kPi * (j.y - 0.5) / cols;
+      double cd, sd;
+      if (series) {
+        const double d2 = delta * delta;
+        cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+        sd = delta * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
+      } else {
+        cd = std::cos(delta);
+        sd = std::sin(delta);
       }
+      const glm::dvec2 cs = tables.column[size_t(c)];
+      const double cosPhi = cs.x * cd - cs.y * sd, sinPhi = cs.y * cd + cs.x * sd;
+      out.dir[n] = glm::vec3(u * nrm + sinT * (cosPhi * t1 + sinPhi * t2));
+      out.weight[n] = kPi / (m * (0.25 + 0.5 * u));  // 1 / (M·p(ω))
+      out.cell[n] = k;
+      ++n;
     }
+    out.dir.resize(n);
+    out.weight.resize(n);
+    out.cell.resize(n);
   }
 
-  // The directions of one point and each one's 4 SH weights, in a fixed order.
+  // The directions of one point and each one's weight, in trace order.
   static void pointDirections(const CapturePoint& p, uint64_t key, const CubeLayout& layout,
-                              const CaptureOptions& options, std::vector<glm::vec3>& dirs,
-                              std::vector<std::array<double, 4>>& weights) {
+                              const CaptureOptions& options, PointRays& out) {
     const uint64_t pointHash = splitmix64((uint64_t(options.seed) << 32) ^ key);
     if (options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
-      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, dirs, weights, nullptr);
+      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, out);
       return;
     }
     const int n = layout.n;
     const double h = 2.0 / n;
+    thread_local std::vector<uint32_t> faceOrder;
+    thread_local int faceOrderN = 0;
+    if (faceOrderN != n) {
+      faceOrder = tiledOrder(n, n);
+      faceOrderN = n;
+    }
     for (int face = 0; face < 6; ++face) {
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          const size_t k = layout.index(face, i, j);
-          glm::vec3 dir = layout.centres[k];
-          std::array<double, 4> w = layout.weights[k];
-          if (options.jitter) {
-            // Uniform in the texel's face coordinates, weighted by the integrand
-            // Y_i·dω/(ds dt): an unbiased estimate of the texel's share of the projection.
-            glm::dvec2 r = hashToUnit2(splitmix64(pointHash ^ k));
-            double s = -1.0 + (i + r.x) * h, t = -1.0 + (j + r.y) * h;
-            glm::dvec3 d = cubeDirection(face, s, t);
-            double jac = h * h / std::pow(1.0 + s * s + t * t, 1.5);
-            dir = glm::vec3(d);
-            w = {math::kShY0 * jac, math::kShY1 * d.y * jac, math::kShY1 * d.z * jac, math::kShY1 * d.x * jac};
-          }
-          if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) continue;  // below the surface: no light
-          dirs.push_back(dir);
-          weights.push_back(w);
+      for (const uint32_t t : faceOrder) {
+        const int j = int(t) / n, i = int(t) % n;
+        const size_t k = layout.index(face, i, j);
+        glm::vec3 dir = layout.centres[k];
+        double w = layout.solidAngles[k];
+        if (options.jitter) {
+          // Uniform in the texel's face coordinates, weighted by dω/(ds dt): an unbiased
+          // estimate of the texel's share of the projection.
+          glm::dvec2 r = hashToUnit2(splitmix64(pointHash ^ k));
+          double s = -1.0 + (i + r.x) * h, tt = -1.0 + (j + r.y) * h;
+          dir = glm::vec3(cubeDirection(face, s, tt));
+          w = h * h / std::pow(1.0 + s * s + tt * tt, 1.5);
         }
+        if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) continue;  // below the surface: no light
+        out.dir.push_back(dir);
+        out.weight.push_back(w);
+        out.cell.push_back(uint32_t(k));
       }
     }
   }
@@ -310,66 +366,88 @@ class EmbreeCapture final : public RadianceCapture {
     return std::max(1, int(std::lround(std::sqrt(double(options.hemisphereSamples) / 3.0))));
   }
 
-  // Traces `dirs` from `origin` as one stream and appends each ray's radiance to L and
-  // whether it carries light to `lit` (occlusionOnly: blocked rays carry none).
-  void traceRays(const glm::vec3& origin, const std::vector<glm::vec3>& dirs, const RadianceFn& radiance,
-                 const CaptureOptions& options, std::vector<glm::dvec3>& L, std::vector<uint8_t>& lit,
-                 uint64_t& backCount) const {
+  // One ray's L1 SH contribution, in double: Y_i(dir) · weight · L. Every path (full trace,
+  // occlusion rays, adaptive batches) adds rays through this, in trace order, so they agree
+  // bit for bit.
+  using ShAccumulator = std::array<glm::dvec3, 4>;
+  static void accumulate(ShAccumulator& acc, const glm::vec3& dir, double weight, const glm::vec3& L) {
+    const glm::dvec3 s = weight * glm::dvec3(L);
+    acc[0] += math::kShY0 * s;
+    acc[1] += (math::kShY1 * double(dir.y)) * s;
+    acc[2] += (math::kShY1 * double(dir.z)) * s;
+    acc[3] += (math::kShY1 * double(dir.x)) * s;
+  }
+
+  // Traces rays [begin, end) of `rays` from `origin` in packets of kPacket (16 rays: the
+  // widest Embree packet; narrower ISAs split it) and calls emit(index, radiance, lit) for
+  // each ray in order; lit = false: an occlusion ray that was blocked (it carries no light).
+  template <class Emit>
+  void traceRays(const glm::vec3& origin, const PointRays& rays, size_t begin, size_t end, const RadianceFn& radiance,
+                 const CaptureOptions& options, uint64_t& backCount, const Emit& emit) const {
+    constexpr size_t kPacket = 16;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    auto initRay = [&](RTCRay& ray, const glm::vec3& dir) {
-      ray.org_x = origin.x; ray.org_y = origin.y; ray.org_z = origin.z;
-      ray.dir_x = dir.x; ray.dir_y = dir.y; ray.dir_z = dir.z;
-      ray.tnear = 0.0f;
-      ray.tfar = std::numeric_limits<float>::infinity();
-      ray.mask = 0xFFFFFFFFu;
-      ray.flags = 0;
-      ray.time = 0.0f;
-    };
-    // One stream per point: the rays share an origin, which Embree's stream path exploits
-    // (+25 % over one rtcIntersect1 per ray, bench_capture). Shading keeps the ray order.
-    if (options.occlusionOnly) {
-      thread_local std::vector<RTCRay> shadow;
-      shadow.resize(dirs.size());
-      for (size_t r = 0; r < dirs.size(); ++r) {
-        initRay(shadow[r], dirs[r]);
-        shadow[r].mask = kOccluderMask;
-      }
-      if (!shadow.empty()) rtcOccluded1M(scene_, &context, shadow.data(), unsigned(shadow.size()), sizeof(RTCRay));
-      const SurfaceHit miss;
-      for (size_t r = 0; r < dirs.size(); ++r) {
-        const bool blocked = shadow[r].tfar < 0.0f;  // blocked: the hit carries no light
-        L.push_back(blocked ? glm::dvec3(0.0) : glm::dvec3(radiance(miss, dirs[r])));
-        lit.push_back(blocked ? 0 : 1);
-      }
-    } else {
-      thread_local std::vector<RTCRayHit> batch;
-      batch.resize(dirs.size());
-      for (size_t r = 0; r < dirs.size(); ++r) {
-        initRay(batch[r].ray, dirs[r]);
-        batch[r].hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        batch[r].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-      }
-      if (!batch.empty())
-        rtcIntersect1M(scene_, &context, batch.data(), unsigned(batch.size()), sizeof(RTCRayHit));
-      for (size_t r = 0; r < batch.size(); ++r) {
-        const glm::vec3& dir = dirs[r];
-        SurfaceHit hit = describeHit(batch[r], origin, dir);
-        if (hit.backFace) ++backCount;
-        L.push_back(glm::dvec3(radiance(hit, dir)));
-        lit.push_back(1);
+    alignas(64) int valid[kPacket];
+    const SurfaceHit miss;
+    for (size_t base = begin; base < end; base += kPacket) {
+      const size_t count = std::min(kPacket, end - base);
+      if (options.occlusionOnly) {
+        alignas(64) RTCRay16 packet;
+        fillPacket(packet, valid, origin, rays, base, count, kOccluderMask);
+        rtcOccluded16(valid, scene_, &context, &packet);
+        for (size_t l = 0; l < count; ++l) {
+          const size_t r = base + l;
+          const bool blocked = packet.tfar[l] < 0.0f;  // blocked: the hit carries no light
+          emit(r, blocked ? glm::vec3(0.0f) : radiance(miss, rays.dir[r]), !blocked);
+        }
+      } else {
+        alignas(64) RTCRayHit16 packet;
+        fillPacket(packet.ray, valid, origin, rays, base, count, 0xFFFFFFFFu);
+        for (size_t l = 0; l < kPacket; ++l) {
+          packet.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+          packet.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, scene_, &context, &packet);
+        for (size_t l = 0; l < count; ++l) {
+          const size_t r = base + l;
+          const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.primID[l], packet.hit.u[l],
+                                             packet.hit.v[l], packet.ray.tfar[l], origin, rays.dir[r]);
+          if (hit.backFace) ++backCount;
+          emit(r, radiance(hit, rays.dir[r]), true);
+        }
       }
     }
   }
 
+  static void fillPacket(RTCRay16& packet, int* valid, const glm::vec3& origin, const PointRays& rays, size_t base,
+                         size_t count, unsigned mask) {
+    for (size_t l = 0; l < 16; ++l) {
+      const bool on = l < count;
+      const glm::vec3 d = on ? rays.dir[base + l] : glm::vec3(0.0f, 0.0f, 1.0f);
+      valid[l] = on ? -1 : 0;
+      packet.org_x[l] = origin.x;
+      packet.org_y[l] = origin.y;
+      packet.org_z[l] = origin.z;
+      packet.dir_x[l] = d.x;
+      packet.dir_y[l] = d.y;
+      packet.dir_z[l] = d.z;
+      packet.tnear[l] = 0.0f;
+      packet.tfar[l] = std::numeric_limits<float>::infinity();
+      packet.mask[l] = mask;
+      packet.flags[l] = 0;
+      packet.time[l] = 0.0f;
+      packet.id[l] = unsigned(l);
+    }
+  }
+
   // Every ray's radiance equal to the others' within tolerance × the batch's largest channel.
-  static bool unanimous(const std::vector<glm::dvec3>& L, double tolerance) {
+  static bool unanimous(const std::vector<glm::vec3>& L, double tolerance) {
     if (L.empty()) return true;
-    glm::dvec3 lo = L[0], hi = L[0];
-    for (const glm::dvec3& v : L) {
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
+    glm::dvec3 lo(L[0]), hi(L[0]);
+    for (const glm::vec3& v : L) {
+      lo = glm::min(lo, glm::dvec3(v));
+      hi = glm::max(hi, glm::dvec3(v));
     }
     const double scale = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
     const glm::dvec3 spread = hi - lo;
@@ -381,15 +459,12 @@ class EmbreeCapture final : public RadianceCapture {
                     uint8_t& stoppedEarly) const {
     const glm::vec3 origin = p.position + p.normal * options.normalOffset;
     const uint64_t key = p.sampleKey == CapturePoint::kIndexKey ? uint64_t(pointIndex) : p.sampleKey;
-    std::array<glm::dvec3, 4> acc{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
-    thread_local std::vector<glm::vec3> dirs;
-    thread_local std::vector<std::array<double, 4>> weights;
-    thread_local std::vector<glm::dvec3> L;
-    thread_local std::vector<uint8_t> lit;
-    dirs.clear();
-    weights.clear();
-    L.clear();
-    lit.clear();
+    ShAccumulator acc{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    thread_local PointRays rays;
+    rays.clear();
+    auto finish = [&] {
+      for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[size_t(c)]);
+    };
     if (options.adaptiveRays && options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
       // First batch: one stratum of every 2×2 block (fewer at odd edges), picked by a hash
       // of the point and the block; its ray stands for the block's nb strata.
@@ -407,66 +482,67 @@ class EmbreeCapture final : public RadianceCapture {
           first[k] = 1;
           blockCount[k] = uint8_t(h * w);
         }
-      thread_local std::vector<size_t> strata;
-      strata.clear();
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, dirs, weights, &strata);
-      traceRays(origin, dirs, radiance, options, L, lit, backCount);
-      rayCount += dirs.size();
+      thread_local std::vector<glm::vec3> L;  // per ray of `rays`
+      thread_local std::vector<uint8_t> lit;
+      L.clear();
+      lit.clear();
+      auto keep = [&](const glm::vec3& v, bool on) {
+        L.push_back(v);
+        lit.push_back(on ? 1 : 0);
+      };
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, rays);
+      const size_t batch = rays.size();
+      traceRays(origin, rays, 0, batch, radiance, options, backCount,
+                [&](size_t, const glm::vec3& v, bool on) { keep(v, on); });
+      rayCount += batch;
       if (unanimous(L, double(std::max(0.0f, options.adaptiveTolerance)))) {
-        for (size_t r = 0; r < dirs.size(); ++r) {
-          if (!lit[r]) continue;
-          const double nb = double(blockCount[strata[r]]);
-          for (int c = 0; c < 4; ++c) acc[size_t(c)] += (nb * weights[r][size_t(c)]) * L[r];
-        }
+        for (size_t r = 0; r < batch; ++r)
+          if (lit[r]) accumulate(acc, rays.dir[r], double(blockCount[rays.cell[r]]) * rays.weight[r], L[r]);
         stoppedEarly = 1;
-        for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[c]);
+        finish();
         return;
       }
-      // The rest, then the full estimator over every stratum in stratum order (as without the option).
-      const size_t batchRays = dirs.size();
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, dirs, weights, &strata);
-      thread_local std::vector<glm::vec3> rest;
-      rest.assign(dirs.begin() + long(batchRays), dirs.end());
-      traceRays(origin, rest, radiance, options, L, lit, backCount);
-      rayCount += rest.size();
-      thread_local std::vector<size_t> rayOf;  // stratum -> index in dirs
+      // The rest, then the full estimator over every stratum in trace order (as without the option).
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, rays);
+      traceRays(origin, rays, batch, rays.size(), radiance, options, backCount,
+                [&](size_t, const glm::vec3& v, bool on) { keep(v, on); });
+      rayCount += rays.size() - batch;
+      thread_local std::vector<uint32_t> rayOf;  // stratum -> index in rays
       rayOf.assign(first.size(), 0);
-      for (size_t r = 0; r < strata.size(); ++r) rayOf[strata[r]] = r;
-      for (size_t k = 0; k < first.size(); ++k) {
+      for (size_t r = 0; r < rays.size(); ++r) rayOf[rays.cell[r]] = uint32_t(r);
+      for (const uint32_t k : hemisphereTables(rows).order) {
         const size_t r = rayOf[k];
-        if (!lit[r]) continue;
-        for (int c = 0; c < 4; ++c) acc[size_t(c)] += weights[r][size_t(c)] * L[r];
+        if (lit[r]) accumulate(acc, rays.dir[r], rays.weight[r], L[r]);
       }
-      for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[c]);
+      finish();
       return;
     }
-    pointDirections(p, key, layout, options, dirs, weights);
-    rayCount += dirs.size();
-    traceRays(origin, dirs, radiance, options, L, lit, backCount);
-    for (size_t r = 0; r < dirs.size(); ++r) {
-      if (!lit[r]) continue;
-      for (int c = 0; c < 4; ++c) acc[size_t(c)] += weights[r][size_t(c)] * L[r];
-    }
-    for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[c]);
+    pointDirections(p, key, layout, options, rays);
+    rayCount += rays.size();
+    traceRays(origin, rays, 0, rays.size(), radiance, options, backCount, [&](size_t r, const glm::vec3& v, bool on) {
+      if (on) accumulate(acc, rays.dir[r], rays.weight[r], v);
+    });
+    finish();
   }
 
-  SurfaceHit describeHit(const RTCRayHit& rh, const glm::vec3& origin, const glm::vec3& dir) const {
+  SurfaceHit describeHit(unsigned geomID, unsigned primID, float u, float v, float tfar, const glm::vec3& origin,
+                         const glm::vec3& dir) const {
     SurfaceHit hit;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-    const GeometryInfo& g = *geometries_[size_t(ids_[rh.hit.geomID])];
+    if (geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    const GeometryInfo& g = *geometries_[size_t(ids_[geomID])];
     hit.kind = g.kind;
     hit.instance = g.instance;
     hit.primitive = g.primitive;
     hit.shapeLight = g.shapeLight;
-    hit.triangle = rh.hit.primID;
-    hit.barycentric = {rh.hit.u, rh.hit.v};
-    hit.distance = rh.ray.tfar;
-    hit.position = origin + dir * rh.ray.tfar;
+    hit.triangle = primID;
+    hit.barycentric = {u, v};
+    hit.distance = tfar;
+    hit.position = origin + dir * tfar;
     if (g.kind == SurfaceHit::Kind::ShapeLight && g.indices.empty()) {
       hit.geometricNormal = glm::normalize(hit.position - glm::vec3(g.positions[0], g.positions[1], g.positions[2]));
     } else {
-      const uint32_t* tri = &g.indices[size_t(rh.hit.primID) * 3];
-      auto vtx = [&](uint32_t v) { return glm::vec3(g.positions[v * 3], g.positions[v * 3 + 1], g.positions[v * 3 + 2]); };
+      const uint32_t* tri = &g.indices[size_t(primID) * 3];
+      auto vtx = [&](uint32_t vi) { return glm::vec3(g.positions[vi * 3], g.positions[vi * 3 + 1], g.positions[vi * 3 + 2]); };
       glm::vec3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
       glm::vec3 ng = glm::cross(b - a, c - a);  // counter-clockwise front, as glTF
       float len = glm::length(ng);
