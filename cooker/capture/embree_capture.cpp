@@ -218,15 +218,26 @@ class EmbreeCapture final : public RadianceCapture {
   // The rays of one point, in trace order: directions, the scalar weight of each (its SH
   // weights are Y_i(direction) × weight) and the stratum or cube texel it samples.
   struct PointRays {
-    std::vector<glm::vec3> dir;
-    std::vector<double> weight;
+    std::vector<float> x, y, z;  // unit directions, one array per component (packets are SoA)
+    std::vector<float> weight;
     std::vector<uint32_t> cell;
-    void clear() {
-      dir.clear();
-      weight.clear();
-      cell.clear();
+    void clear() { resize(0); }
+    void resize(size_t n) {
+      x.resize(n);
+      y.resize(n);
+      z.resize(n);
+      weight.resize(n);
+      cell.resize(n);
     }
-    size_t size() const { return dir.size(); }
+    void push(const glm::vec3& d, float w, uint32_t k) {
+      x.push_back(d.x);
+      y.push_back(d.y);
+      z.push_back(d.z);
+      weight.push_back(w);
+      cell.push_back(k);
+    }
+    size_t size() const { return x.size(); }
+    glm::vec3 dir(size_t i) const { return {x[i], y[i], z[i]}; }
   };
 
   // Trace order of the R × 3R hemisphere strata or the N × N texels of a cube face: 4 × 4
@@ -250,7 +261,7 @@ class EmbreeCapture final : public RadianceCapture {
   struct HemisphereTables {
     int rows = 0;
     std::vector<uint32_t> order;
-    std::vector<glm::dvec2> column;  // cos, sin of each column's centre φ
+    std::vector<glm::vec2> column;  // cos, sin of each column's centre φ
   };
   static const HemisphereTables& hemisphereTables(int rows) {
     thread_local HemisphereTables t;
@@ -262,65 +273,90 @@ class EmbreeCapture final : public RadianceCapture {
       constexpr double kPi = 3.14159265358979323846;
       for (int c = 0; c < cols; ++c) {
         const double centre = 2.0 * kPi * (c + 0.5) / cols;
-        t.column[size_t(c)] = {std::cos(centre), std::sin(centre)};
+        t.column[size_t(c)] = {float(std::cos(centre)), float(std::sin(centre))};
       }
     }
     return t;
   }
 
+  // The directions and weights of n strata from their jitter (ξ of cosθ's CDF, δ of φ about
+  // the column centre with the centre's cos/sin), in the frame (t1, t2, nrm). A separate
+  // function so that the restrict-qualified arrays let the compiler vectorise it.
+  static void hemisphereKernel(size_t n, const float* __restrict xi, const float* __restrict dl,
+                               const float* __restrict cc, const float* __restrict sc, const glm::vec3 nrm,
+                               const glm::vec3 t1, const glm::vec3 t2, const float ws, float* __restrict ox,
+                               float* __restrict oy, float* __restrict oz, float* __restrict ow) {
+    for (size_t i = 0; i < n; ++i) {
+      // Marginal of cosθ: density 1/2 + u on [0, 1], CDF (u + u²)/2, inverted without
+      // cancellation near the horizon: u = (√(1 + 8ξ) − 1)/2 = 4ξ / (√(1 + 8ξ) + 1).
+      const float u = 4.0f * xi[i] / (std::sqrt(1.0f + 8.0f * xi[i]) + 1.0f);
+      const float sinT = std::sqrt(std::max(0.0f, (1.0f - u) * (1.0f + u)));
+      const float delta = dl[i], d2 = delta * delta;
+      const float cd = 1.0f - d2 * (0.5f - d2 * (1.0f / 24.0f));
+      const float sd = delta * (1.0f - d2 * (1.0f / 6.0f - d2 * (1.0f / 120.0f)));
+      const float cosPhi = cc[i] * cd - sc[i] * sd, sinPhi = sc[i] * cd + cc[i] * sd;
+      const float e1 = sinT * cosPhi, e2 = sinT * sinPhi;
+      ox[i] = u * nrm.x + e1 * t1.x + e2 * t2.x;
+      oy[i] = u * nrm.y + e1 * t1.y + e2 * t2.y;
+      oz[i] = u * nrm.z + e1 * t1.z + e2 * t2.z;
+      ow[i] = ws / (0.25f + 0.5f * u);  // 1 / (M·p(ω))
+    }
+  }
+
   // Appends the hemisphere sampler's rays of the strata k (row-major index in rows × 3·rows)
   // for which keep(k) holds, in trace order; a stratum's ray does not depend on which
-  // others are kept.
+  // others are kept. Directions in float (what the ray takes), each weight from the same
+  // float cosθ, so an open uniform sky still gives every ray exactly its share.
   template <class Keep>
   static void hemisphereDirections(const CapturePoint& p, uint64_t pointHash, int rows, const Keep& keep,
                                    PointRays& out) {
     const int cols = 3 * rows;
-    const double m = double(rows) * double(cols);
+    const double weightScale = 3.14159265358979323846 / (double(rows) * double(cols));  // π / M
     const HemisphereTables& tables = hemisphereTables(rows);
-    // Orthonormal basis about the normal (Duff et al. 2017), in double.
-    const glm::dvec3 nrm = glm::normalize(glm::dvec3(p.normal));
-    const double sign = std::copysign(1.0, nrm.z);
-    const double a = -1.0 / (sign + nrm.z);
-    const double b = nrm.x * nrm.y * a;
-    const glm::dvec3 t1(1.0 + sign * nrm.x * nrm.x * a, sign * b, -sign * nrm.x);
-    const glm::dvec3 t2(b, sign + nrm.y * nrm.y * a, -nrm.y);
-    constexpr double kPi = 3.14159265358979323846;
-    // φ = centre of the column + δ, |δ| ≤ π/cols: cos/sin of δ by Taylor series (error
-    // < 1e-9 for cols ≥ 24), not two libm calls per ray.
-    const bool series = cols >= 24;
+    // Orthonormal basis about the normal (Duff et al. 2017).
+    const glm::vec3 nrm = glm::normalize(p.normal);
+    const float sign = std::copysign(1.0f, nrm.z);
+    const float a = -1.0f / (sign + nrm.z);
+    const float b = nrm.x * nrm.y * a;
+    const glm::vec3 t1(1.0f + sign * nrm.x * nrm.x * a, sign * b, -sign * nrm.x);
+    const glm::vec3 t2(b, sign + nrm.y * nrm.y * a, -nrm.y);
+    const float invRows = 1.0f / float(rows);
+    const float columnWidth = 6.28318530717958648f / float(cols);
     const size_t first = out.size();
-    out.dir.resize(first + tables.order.size());
-    out.weight.resize(out.dir.size());
-    out.cell.resize(out.dir.size());
-    size_t n = first;
+    out.resize(first + tables.order.size());
+    // First the seeded jitter of every kept stratum (scalar: a 64-bit hash each), then the
+    // directions from it in a loop the compiler vectorises.
+    thread_local std::vector<float> xiT, deltaT, cosC, sinC;
+    xiT.resize(tables.order.size());
+    deltaT.resize(xiT.size());
+    cosC.resize(xiT.size());
+    sinC.resize(xiT.size());
+    size_t n = 0;
     for (const uint32_t k : tables.order) {
       if (!keep(size_t(k))) continue;
       const int r = int(k) / cols, c = int(k) % cols;
-      const glm::dvec2 j = hashToUnit2(splitmix64(pointHash ^ uint64_t(k)));
-      const double xi1 = (r + j.x) / rows;
-      // Marginal of cosθ: density 1/2 + u on [0, 1], CDF (u + u²)/2.
-      const double u = 0.5 * (std::sqrt(1.0 + 8.0 * xi1) - 1.0);
-      const double sinT = std::sqrt(std::max(0.0, 1.0 - u * u));
-      const double delta = 2.0 * kPi * (j.y - 0.5) / cols;
-      double cd, sd;
-      if (series) {
-        const double d2 = delta * delta;
-        cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
-        sd = delta * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
-      } else {
-        cd = std::cos(delta);
-        sd = std::sin(delta);
-      }
-      const glm::dvec2 cs = tables.column[size_t(c)];
-      const double cosPhi = cs.x * cd - cs.y * sd, sinPhi = cs.y * cd + cs.x * sd;
-      out.dir[n] = glm::vec3(u * nrm + sinT * (cosPhi * t1 + sinPhi * t2));
-      out.weight[n] = kPi / (m * (0.25 + 0.5 * u));  // 1 / (M·p(ω))
-      out.cell[n] = k;
+      const uint64_t h = splitmix64(pointHash ^ uint64_t(k));
+      const float jx = float(h & 0xFFFFFF) * (1.0f / 16777216.0f), jy = float((h >> 24) & 0xFFFFFF) * (1.0f / 16777216.0f);
+      xiT[n] = (float(r) + jx) * invRows;
+      deltaT[n] = columnWidth * (jy - 0.5f);
+      cosC[n] = tables.column[size_t(c)].x;
+      sinC[n] = tables.column[size_t(c)].y;
+      out.cell[first + n] = k;
       ++n;
     }
-    out.dir.resize(n);
-    out.weight.resize(n);
-    out.cell.resize(n);
+    // φ = centre of the column + δ, |δ| ≤ π/cols: cos/sin of δ by Taylor series (error
+    // < 1e-8 for cols ≥ 24), not two libm calls per ray; narrower columns add δ exactly.
+    if (cols < 24) {
+      for (size_t i = 0; i < n; ++i) {
+        const float phi = std::atan2(sinC[i], cosC[i]) + deltaT[i];
+        cosC[i] = std::cos(phi);
+        sinC[i] = std::sin(phi);
+        deltaT[i] = 0.0f;
+      }
+    }
+    hemisphereKernel(n, xiT.data(), deltaT.data(), cosC.data(), sinC.data(), nrm, t1, t2, float(weightScale),
+                     out.x.data() + first, out.y.data() + first, out.z.data() + first, out.weight.data() + first);
+    out.resize(first + n);
   }
 
   // The directions of one point and each one's weight, in trace order.
@@ -354,9 +390,7 @@ class EmbreeCapture final : public RadianceCapture {
           w = h * h / std::pow(1.0 + s * s + tt * tt, 1.5);
         }
         if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) continue;  // below the surface: no light
-        out.dir.push_back(dir);
-        out.weight.push_back(w);
-        out.cell.push_back(uint32_t(k));
+        out.push(dir, float(w), uint32_t(k));
       }
     }
   }
@@ -399,7 +433,7 @@ class EmbreeCapture final : public RadianceCapture {
         for (size_t l = 0; l < count; ++l) {
           const size_t r = base + l;
           const bool blocked = packet.tfar[l] < 0.0f;  // blocked: the hit carries no light
-          emit(r, blocked ? glm::vec3(0.0f) : radiance(miss, rays.dir[r]), !blocked);
+          emit(r, blocked ? glm::vec3(0.0f) : radiance(miss, rays.dir(r)), !blocked);
         }
       } else {
         alignas(64) RTCRayHit16 packet;
@@ -412,9 +446,9 @@ class EmbreeCapture final : public RadianceCapture {
         for (size_t l = 0; l < count; ++l) {
           const size_t r = base + l;
           const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.primID[l], packet.hit.u[l],
-                                             packet.hit.v[l], packet.ray.tfar[l], origin, rays.dir[r]);
+                                             packet.hit.v[l], packet.ray.tfar[l], origin, rays.dir(r));
           if (hit.backFace) ++backCount;
-          emit(r, radiance(hit, rays.dir[r]), true);
+          emit(r, radiance(hit, rays.dir(r)), true);
         }
       }
     }
@@ -424,14 +458,13 @@ class EmbreeCapture final : public RadianceCapture {
                          size_t count, unsigned mask) {
     for (size_t l = 0; l < 16; ++l) {
       const bool on = l < count;
-      const glm::vec3 d = on ? rays.dir[base + l] : glm::vec3(0.0f, 0.0f, 1.0f);
       valid[l] = on ? -1 : 0;
       packet.org_x[l] = origin.x;
       packet.org_y[l] = origin.y;
       packet.org_z[l] = origin.z;
-      packet.dir_x[l] = d.x;
-      packet.dir_y[l] = d.y;
-      packet.dir_z[l] = d.z;
+      packet.dir_x[l] = on ? rays.x[base + l] : 0.0f;
+      packet.dir_y[l] = on ? rays.y[base + l] : 0.0f;
+      packet.dir_z[l] = on ? rays.z[base + l] : 1.0f;
       packet.tnear[l] = 0.0f;
       packet.tfar[l] = std::numeric_limits<float>::infinity();
       packet.mask[l] = mask;
@@ -497,7 +530,7 @@ class EmbreeCapture final : public RadianceCapture {
       rayCount += batch;
       if (unanimous(L, double(std::max(0.0f, options.adaptiveTolerance)))) {
         for (size_t r = 0; r < batch; ++r)
-          if (lit[r]) accumulate(acc, rays.dir[r], double(blockCount[rays.cell[r]]) * rays.weight[r], L[r]);
+          if (lit[r]) accumulate(acc, rays.dir(r), double(blockCount[rays.cell[r]]) * double(rays.weight[r]), L[r]);
         stoppedEarly = 1;
         finish();
         return;
@@ -512,7 +545,7 @@ class EmbreeCapture final : public RadianceCapture {
       for (size_t r = 0; r < rays.size(); ++r) rayOf[rays.cell[r]] = uint32_t(r);
       for (const uint32_t k : hemisphereTables(rows).order) {
         const size_t r = rayOf[k];
-        if (lit[r]) accumulate(acc, rays.dir[r], rays.weight[r], L[r]);
+        if (lit[r]) accumulate(acc, rays.dir(r), double(rays.weight[r]), L[r]);
       }
       finish();
       return;
@@ -520,7 +553,7 @@ class EmbreeCapture final : public RadianceCapture {
     pointDirections(p, key, layout, options, rays);
     rayCount += rays.size();
     traceRays(origin, rays, 0, rays.size(), radiance, options, backCount, [&](size_t r, const glm::vec3& v, bool on) {
-      if (on) accumulate(acc, rays.dir[r], rays.weight[r], v);
+      if (on) accumulate(acc, rays.dir(r), double(rays.weight[r]), v);
     });
     finish();
   }
