@@ -324,19 +324,44 @@ class EmbreeCapture final : public RadianceCapture {
     const float columnWidth = 6.28318530717958648f / float(cols);
     const size_t first = out.size();
     out.resize(first + tables.order.size());
-    // First the seeded jitter of every kept stratum (scalar: a 64-bit hash each), then the
-    // directions from it in a loop the compiler vectorises.
+    // First the seeded place of every kept stratum's sample (scalar: a 64-bit hash each), then
+    // the directions from it in a loop the compiler vectorises.
     thread_local std::vector<float> xiT, deltaT, cosC, sinC;
     xiT.resize(tables.order.size());
     deltaT.resize(xiT.size());
     cosC.resize(xiT.size());
     sinC.resize(xiT.size());
+    // Correlated multi-jittered placement (Kensler 2013): one sample per stratum, and inside
+    // its stratum the sample's offset along cosθ's CDF is slot permCol[c] of `cols` slots and
+    // its offset along φ slot permRow[r] of `rows`, the two permutations shared by the whole
+    // pattern and drawn per point. Every column's samples then cover distinct sub-slots of φ
+    // (and every row's of cosθ): an occluder edge along φ = const (a vertical post seen from
+    // the floor) or along θ = const is met at evenly spread offsets instead of independent
+    // ones. Each sample stays uniform in its stratum, so the estimator stays unbiased.
+    thread_local std::vector<uint32_t> permCol, permRow;
+    {
+      permCol.resize(size_t(cols));
+      permRow.resize(size_t(rows));
+      for (int c = 0; c < cols; ++c) permCol[size_t(c)] = uint32_t(c);
+      for (int r = 0; r < rows; ++r) permRow[size_t(r)] = uint32_t(r);
+      uint64_t state = splitmix64(pointHash ^ 0xC0441A7ED0000000ull);
+      for (int c = cols - 1; c > 0; --c) {
+        state = splitmix64(state);
+        std::swap(permCol[size_t(c)], permCol[size_t(state % uint64_t(c + 1))]);
+      }
+      for (int r = rows - 1; r > 0; --r) {
+        state = splitmix64(state);
+        std::swap(permRow[size_t(r)], permRow[size_t(state % uint64_t(r + 1))]);
+      }
+    }
+    const float invCols = 1.0f / float(cols);
     size_t n = 0;
     for (const uint32_t k : tables.order) {
       if (!keep(size_t(k))) continue;
       const int r = int(k) / cols, c = int(k) % cols;
       const uint64_t h = splitmix64(pointHash ^ uint64_t(k));
-      const float jx = float(h & 0xFFFFFF) * (1.0f / 16777216.0f), jy = float((h >> 24) & 0xFFFFFF) * (1.0f / 16777216.0f);
+      const float jx = (float(permCol[size_t(c)]) + float(h & 0xFFFFFF) * (1.0f / 16777216.0f)) * invCols;
+      const float jy = (float(permRow[size_t(r)]) + float((h >> 24) & 0xFFFFFF) * (1.0f / 16777216.0f)) * invRows;
       xiT[n] = (float(r) + jx) * invRows;
       deltaT[n] = columnWidth * (jy - 0.5f);
       cosC[n] = tables.column[size_t(c)].x;

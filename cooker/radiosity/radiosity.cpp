@@ -135,6 +135,7 @@ Refine canInterpolate(const BakePoints& b, const TexelSet& texels, const std::ve
 
 struct AdaptiveResult {
   std::vector<math::Sh1Rgb> sh;
+  std::vector<uint8_t> capturedPoint;  // per point: 1 = captured, 0 = interpolated
   uint64_t rays = 0;
   size_t captured = 0, interpolated = 0;
   size_t refinedAtEdges = 0, refinedByValue = 0;
@@ -152,12 +153,14 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
   if (passes <= 0) {
     CaptureResult r = capture.capture(b.points, shader, co);
     out.sh = std::move(r.sh);
+    out.capturedPoint.assign(out.sh.size(), 1);
     out.rays = r.stats.rays;
     out.earlyStops = size_t(r.stats.earlyStops);
     out.captured = b.points.size();
     return out;
   }
   out.sh.assign(b.points.size(), math::Sh1Rgb{});
+  out.capturedPoint.assign(b.points.size(), 0);
   std::vector<size_t> batch;
   size_t doneBefore = 0;
   auto runBatch = [&]() {
@@ -169,7 +172,10 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
     if (co.progress)
       bo.progress = [&](size_t done, size_t) { co.progress(std::min(b.points.size(), doneBefore + done), b.points.size()); };
     CaptureResult r = capture.capture(pts, shader, bo);
-    for (size_t k = 0; k < batch.size(); ++k) out.sh[batch[k]] = r.sh[k];
+    for (size_t k = 0; k < batch.size(); ++k) {
+      out.sh[batch[k]] = r.sh[k];
+      out.capturedPoint[batch[k]] = 1;
+    }
     out.rays += r.stats.rays;
     out.earlyStops += size_t(r.stats.earlyStops);
     out.captured += batch.size();
@@ -401,6 +407,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   const size_t pageTexels = size_t(atlas.pageSize) * size_t(atlas.pageSize);
   out.sh.assign(size_t(atlas.pageCount), std::vector<math::Sh1Rgb>(pageTexels));
   out.valid.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
+  out.captured.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
 
   BakePoints pts = gatherPoints(scene, atlas, texels);
   if (pts.texelCount == 0) {
@@ -434,13 +441,16 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
 
   auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters) {
     auto start = std::chrono::steady_clock::now();
-    RadianceField field = makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
-    HitShader shader(scene, atlas, pts, field, seesEmitters);
     CaptureOptions passOptions = co;
     passOptions.seed = options.seed + uint32_t(pass) * 7919u;  // new strata per pass
     if (options.progress) passOptions.progress = [&](size_t done, size_t all) { options.progress(pass, done, all); };
-    // Pass 1 without emissive geometry or shape lights: every hit is black, the sky is all there is.
+    // Pass 1 without emissive geometry or shape lights: every hit is black, the sky is all there
+    // is, and no hit is shaded (so the pass needs no radiance field).
     passOptions.occlusionOnly = pass == 1 && !emissiveGeometry && scene.shapeLights.empty();
+    const RadianceField field = passOptions.occlusionOnly
+                                    ? RadianceField{}
+                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
+    HitShader shader(scene, atlas, pts, field, seesEmitters);
     AdaptiveResult r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
                                        options.interpolationThreshold, options.oneSidedInterpolation);
     if (pass == 1 && hasLocal)
@@ -468,6 +478,8 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     out.rays += rep.rays;
     out.passes.push_back(rep);
     out.passIrradiance.push_back(std::move(passE));
+    if (out.passes.size() == 1)
+      for (size_t i = 0; i < pts.texelCount; ++i) out.captured[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = r.capturedPoint[i];
   };
 
   // Pass 1: emitters.

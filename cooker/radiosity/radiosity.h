@@ -76,6 +76,9 @@ struct LightmapLighting {
   int pageSize = 0;
   std::vector<std::vector<math::Sh1Rgb>> sh;  // [page][texel] accumulated incoming radiance, dilated
   std::vector<std::vector<uint8_t>> valid;    // [page][texel] 1 where sh holds data (after dilation)
+  // [page][texel] 1 where the first pass captured the texel, 0 where it interpolated it (or the
+  // texel is not valid); interpolation decides afresh in every pass.
+  std::vector<std::vector<uint8_t>> captured;
   // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and tests).
   std::vector<std::vector<std::vector<glm::vec3>>> passIrradiance;
   std::vector<PassReport> passes;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -65,10 +66,9 @@ size_t invalidateBackFacingTexels(TexelSet& texels, const RadianceCapture& captu
 // deep; `valid` grows with every pass. Deterministic (each pass reads the previous).
 template <class T>
 void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int passes) {
-  std::vector<T> next = values;
-  std::vector<uint8_t> nextValid = valid;
+  std::vector<std::pair<size_t, T>> filled;  // this pass's new texels, written after the pass
   for (int pass = 0; pass < passes; ++pass) {
-    bool changed = false;
+    filled.clear();
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
         size_t i = size_t(y) * size_t(size) + size_t(x);
@@ -85,16 +85,14 @@ void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int p
             ++count;
           }
         }
-        if (count > 0) {
-          next[i] = sum * (1.0f / float(count));
-          nextValid[i] = 1;
-          changed = true;
-        }
+        if (count > 0) filled.emplace_back(i, sum * (1.0f / float(count)));
       }
     }
-    if (!changed) break;
-    values = next;
-    valid = nextValid;
+    if (filled.empty()) break;
+    for (const auto& [i, v] : filled) {
+      values[i] = v;
+      valid[i] = 1;
+    }
   }
 }
 

@@ -227,6 +227,7 @@ int main(int argc, char** argv) {
       if (parts[k] == "interp") s.interpolate = true;
       else if (parts[k] == "adapt") s.adaptive = true;
       else if (parts[k] == "onesided") s.oneSided = true;
+
       else return usage(("unknown strategy modifier " + parts[k] + " in " + n).c_str());
     }
     if (s.oneSided && !s.interpolate) return usage(("+onesided needs +interp: " + n).c_str());
@@ -261,12 +262,17 @@ int main(int argc, char** argv) {
         cpu.push_back(processCpuSeconds() - cpuStart);
         times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
-      double sq = 0.0, maxErr = 0.0, sumV = 0.0;
+      double sq = 0.0, maxErr = 0.0, sumV = 0.0, sqCaptured = 0.0;
+      size_t refCaptured = 0;
       for (size_t k = 0; k < subset.size(); ++k) {
         const glm::vec3 n = texels.pages[subset[k].page].texels[subset[k].index].normal;
         const double e = visibility(lighting.sh[subset[k].page][subset[k].index], n) - reference[k];
         sq += e * e;
         maxErr = std::max(maxErr, std::abs(e));
+        if (lighting.captured[subset[k].page][subset[k].index]) {
+          sqCaptured += e * e;
+          ++refCaptured;
+        }
       }
       for (const Texel& t : valid)
         sumV += visibility(lighting.sh[t.page][t.index], texels.pages[t.page].texels[t.index].normal);
@@ -277,9 +283,14 @@ int main(int argc, char** argv) {
                   idle / kLightmapperSeconds,
                   std::sqrt(sq / double(std::max<size_t>(1, subset.size()))), maxErr,
                   sumV / double(std::max<size_t>(1, valid.size())));
-      if (st.interpolate)
+      if (st.interpolate) {
         std::printf("|   | (captured: %zu on the coarse grid, %zu at chart edges or holes, %zu where neighbours disagree) |\n",
                     pass.captured - pass.refinedAtEdges - pass.refinedByValue, pass.refinedAtEdges, pass.refinedByValue);
+        const size_t refInterpolated = subset.size() - refCaptured;
+        std::printf("|   | (RMSE on the %zu captured reference texels %.5f, on the %zu interpolated %.5f) |\n", refCaptured,
+                    std::sqrt(sqCaptured / double(std::max<size_t>(1, refCaptured))), refInterpolated,
+                    std::sqrt((sq - sqCaptured) / double(std::max<size_t>(1, refInterpolated))));
+      }
       if (st.adaptive) {
         std::printf("|   | (adaptive rays: %zu of %zu captured points stopped after the first quarter) |\n", pass.earlyStops,
                     pass.captured);
