@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <thread>
@@ -482,20 +483,28 @@ class EmbreeCapture final : public RadianceCapture {
   static void fillPacket(RTCRay16& packet, int* valid, const glm::vec3& origin, const PointRays& rays, size_t base,
                          size_t count, unsigned mask) {
     for (size_t l = 0; l < 16; ++l) {
-      const bool on = l < count;
-      valid[l] = on ? -1 : 0;
+      valid[l] = l < count ? -1 : 0;
       packet.org_x[l] = origin.x;
       packet.org_y[l] = origin.y;
       packet.org_z[l] = origin.z;
-      packet.dir_x[l] = on ? rays.x[base + l] : 0.0f;
-      packet.dir_y[l] = on ? rays.y[base + l] : 0.0f;
-      packet.dir_z[l] = on ? rays.z[base + l] : 1.0f;
       packet.tnear[l] = 0.0f;
       packet.tfar[l] = std::numeric_limits<float>::infinity();
       packet.mask[l] = mask;
       packet.flags[l] = 0;
       packet.time[l] = 0.0f;
       packet.id[l] = unsigned(l);
+    }
+    if (count == 16) {  // the SoA arrays are the packet's layout already
+      std::memcpy(packet.dir_x, &rays.x[base], sizeof(packet.dir_x));
+      std::memcpy(packet.dir_y, &rays.y[base], sizeof(packet.dir_y));
+      std::memcpy(packet.dir_z, &rays.z[base], sizeof(packet.dir_z));
+      return;
+    }
+    for (size_t l = 0; l < 16; ++l) {
+      const bool on = l < count;
+      packet.dir_x[l] = on ? rays.x[base + l] : 0.0f;
+      packet.dir_y[l] = on ? rays.y[base + l] : 0.0f;
+      packet.dir_z[l] = on ? rays.z[base + l] : 1.0f;
     }
   }
 

@@ -518,14 +518,14 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       if (hasSun) e += irradianceFrom(sunSamples[i], pts.normals[i]);
       finalLo[i] = pts.materials[i].emission + pts.materials[i].albedo * kInvPi * e;
     }
+    for (size_t i = 0; i < pts.texelCount; ++i) {
+      out.sh[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = accumulated[i];
+      out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
+    }
     auto fin = std::make_shared<FinalLighting>();
     fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
-    fin->points = pts;
+    fin->points = std::move(pts);  // the bake is done with them
     out.final = std::move(fin);
-  }
-  for (size_t i = 0; i < pts.texelCount; ++i) {
-    out.sh[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = accumulated[i];
-    out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
   }
   for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses);
   return out;
