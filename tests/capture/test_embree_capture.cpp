@@ -53,6 +53,13 @@ std::vector<CapturePoint> planePoints(int count) {
   return pts;
 }
 
+// Radiance 1 from the sky, 0 from every surface: a capture then measures sky visibility.
+RadianceFn uniformSkyOnly() {
+  return [](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
+  };
+}
+
 TEST(EmbreeCapture, UniformSkyOverAnUnoccludedPlaneGivesPiL) {
   Scene scene;
   addQuad(scene, 500.0f, 0.0f);
@@ -177,6 +184,56 @@ TEST(EmbreeCapture, HemisphereSamplerGivesExactlyPiLUnderAnOpenUniformSky) {
     // L0 is estimated, not exact: Y0·2π·L within a few per cent at 192 rays.
     EXPECT_NEAR(r.sh[i].c[0].g, glim::math::kShY0 * 2.0 * kPi * L, 0.03 * glim::math::kShY0 * 2.0 * kPi * L) << i;
   }
+}
+
+TEST(EmbreeCapture, HemisphereSamplerSpreadsEveryColumnOverPhi) {
+  // An upright wall beside a point that looks up hides exactly the half of its hemisphere
+  // that faces the wall, whatever the distance: the edge is a meridian, φ = const. Each ray
+  // adds exactly 1/M to V = E/π, so V counts the rays that escape. The correlated multi-
+  // jittered placement gives the R samples of every column R distinct sub-slots of its φ
+  // range, so in each of the two columns the edge crosses, the count is off by at most one
+  // ray: |V − ½| ≤ 2/M. Independent jitter in every stratum would miss that bound at most
+  // points (its error has a standard deviation of about √(R/3)/M ≈ 3.5/M here).
+  const int rows = 36;
+  const double m = 3.0 * rows * rows;
+  RadianceFn sky = uniformSkyOnly();
+  double sumAbs = 0.0;
+  int points = 0;
+  for (int k = 0; k < 24; ++k) {
+    const float a = 0.13f + 0.261f * float(k);  // wall orientations all round
+    const glm::vec3 wn(std::cos(a), 0.0f, std::sin(a));
+    const glm::vec3 side = glm::cross(wn, glm::vec3(0.0f, 1.0f, 0.0f));
+    Scene scene;
+    Primitive p;
+    const glm::vec3 c = 0.5f * wn;  // 0.5 m away from the points at the origin
+    const float h = 2000.0f;
+    p.positions = {c - h * side - h * glm::vec3(0, 1, 0), c + h * side - h * glm::vec3(0, 1, 0),
+                   c + h * side + h * glm::vec3(0, 1, 0), c - h * side + h * glm::vec3(0, 1, 0)};
+    p.indices = {0, 1, 2, 0, 2, 3};
+    Mesh mesh;
+    mesh.primitives.push_back(p);
+    scene.meshes.push_back(mesh);
+    Instance inst;
+    inst.mesh = 0;
+    scene.instances.push_back(inst);
+    auto capture = makeEmbreeCapture(scene);
+    ASSERT_TRUE(capture.ok());
+    std::vector<CapturePoint> pts;
+    for (int i = 0; i < 8; ++i) pts.push_back({{0.01f * float(i), 0.0f, -0.01f * float(i)}, {0, 1, 0}});
+    CaptureOptions opt;
+    opt.sampler = CaptureSampler::Hemisphere;
+    opt.cubeResolution = rows;
+    opt.occlusionOnly = true;
+    opt.seed = uint32_t(17 + k);
+    CaptureResult r = (*capture)->capture(pts, sky, opt);
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double v = double(shIrradiance(r.sh[i], pts[i].normal).g) / kPi;
+      EXPECT_LE(std::abs(v - 0.5), 2.0 / m + 1e-5) << "wall " << k << " point " << i << ": V " << v;
+      sumAbs += std::abs(v - 0.5);
+      ++points;
+    }
+  }
+  std::printf("phi-aligned edge: mean |V - 1/2| = %.3f / M over %d points\n", sumAbs / points * m, points);
 }
 
 TEST(EmbreeCapture, HemisphereSamplerAgreesWithAFineCubeUnderARoof) {
@@ -317,13 +374,6 @@ TEST(EmbreeCapture, AdaptiveRaysThatGoOnAreTheFullEstimatorBitForBit) {
       EXPECT_EQ(std::memcmp(full.sh.data(), adaptive.sh.data(), full.sh.size() * sizeof(full.sh[0])), 0);
     }
   }
-}
-
-// Radiance 1 from the sky, 0 from every surface: a capture then measures sky visibility.
-RadianceFn uniformSkyOnly() {
-  return [](const SurfaceHit& h, const glm::vec3&) {
-    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
-  };
 }
 
 TEST(EmbreeCapture, AdaptiveRaysUnderARoofStayNearTheFullEstimator) {
