@@ -8,6 +8,7 @@
 #include "cooker/radiosity/direct_light.h"
 #include "cooker/radiosity/sky.h"
 #include "cooker/radiosity/surface_material.h"
+#include "cooker/texels/page_buffer.h"
 #include "runtime/math/color.h"
 
 namespace glim::cook {
@@ -159,7 +160,7 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
     out.captured = b.points.size();
     return out;
   }
-  out.sh.assign(b.points.size(), math::Sh1Rgb{});
+  assignPageBuffer(out.sh, b.points.size(), math::Sh1Rgb{});
   out.capturedPoint.assign(b.points.size(), 0);
   std::vector<size_t> batch;
   size_t doneBefore = 0;
@@ -306,7 +307,8 @@ RadianceField makeField(const BakePoints& b, const std::vector<glm::vec3>& lo, i
   RadianceField f;
   f.pageSize = pageSize;
   f.perPoint = lo;
-  f.pages.assign(size_t(pageCount), std::vector<glm::vec3>(size_t(pageSize) * size_t(pageSize), glm::vec3(0.0f)));
+  f.pages.resize(size_t(pageCount));
+  for (auto& page : f.pages) assignPageBuffer(page, size_t(pageSize) * size_t(pageSize), glm::vec3(0.0f));
   std::vector<std::vector<uint8_t>> valid(size_t(pageCount), std::vector<uint8_t>(size_t(pageSize) * size_t(pageSize), 0));
   for (size_t i = 0; i < b.texelCount; ++i) {
     f.pages[size_t(b.texelOf[i].first)][b.texelOf[i].second] = lo[i];
@@ -405,7 +407,8 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   LightmapLighting out;
   out.pageSize = atlas.pageSize;
   const size_t pageTexels = size_t(atlas.pageSize) * size_t(atlas.pageSize);
-  out.sh.assign(size_t(atlas.pageCount), std::vector<math::Sh1Rgb>(pageTexels));
+  out.sh.resize(size_t(atlas.pageCount));
+  for (auto& page : out.sh) assignPageBuffer(page, pageTexels, math::Sh1Rgb{});
   out.valid.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
   out.captured.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
 
@@ -435,7 +438,8 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   if (hasSun) sunSamples = sampleLights(scene, capture, pts.points, true, false, offset, options.threads);
   if (hasLocal) localSamples = sampleLights(scene, capture, pts.points, false, true, offset, options.threads);
 
-  std::vector<math::Sh1Rgb> accumulated(pts.points.size());
+  std::vector<math::Sh1Rgb> accumulated;
+  assignPageBuffer(accumulated, pts.points.size(), math::Sh1Rgb{});
   std::vector<glm::vec3> prevE(pts.points.size(), glm::vec3(0.0f));
   double accumulatedEnergy = 0.0;
 
@@ -463,7 +467,8 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     rep.refinedAtEdges = r.refinedAtEdges;
     rep.refinedByValue = r.refinedByValue;
     rep.earlyStops = r.earlyStops;
-    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount), std::vector<glm::vec3>(pageTexels, glm::vec3(0.0f)));
+    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount));
+    for (auto& page : passE) assignPageBuffer(page, pageTexels, glm::vec3(0.0f));
     for (size_t i = 0; i < pts.points.size(); ++i) {
       accumulated[i] += r.sh[i];
       prevE[i] = glm::max(math::shIrradiance(r.sh[i], pts.normals[i]), glm::vec3(0.0f));
