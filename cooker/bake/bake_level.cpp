@@ -82,6 +82,11 @@ Status dump(const std::string& dir, const LightmapLighting& lighting, const Texe
       }
     }
     if (auto s = writePng(pageDir + "/valid.png", n, n, 1, valid); !s) return s;
+    // Where pass 1 captured (255) and where it interpolated (128) the valid texels.
+    std::vector<uint8_t> captured(count, 0);
+    for (size_t i = 0; i < count; ++i)
+      if (texels.pages[pg].texels[i].valid()) captured[i] = lighting.captured[pg][i] ? 255 : 128;
+    if (auto s = writePng(pageDir + "/captured.png", n, n, 1, captured); !s) return s;
     if (auto s = writePng(pageDir + "/lightmap0.png", n, n, 4, encoded.pages[pg].image0); !s) return s;
     if (auto s = writePng(pageDir + "/lightmap1.png", n, n, 4, encoded.pages[pg].image1); !s) return s;
   }

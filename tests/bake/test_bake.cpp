@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <OpenImageIO/imageio.h>
+
 #include "../radiosity/bake_scenes.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/import/import.h"
@@ -227,6 +229,49 @@ TEST(Bake, AdaptiveRayOptionsOutOfPlaceAreRefusedWithAMessage) {
   level = bakeLevel(s, o, report);
   ASSERT_FALSE(level.ok());
   EXPECT_NE(level.message().find("--adaptive-rays needs the hemisphere sampler"), std::string::npos) << level.message();
+}
+
+// The 8-bit single-channel PNG at `path`, or empty.
+std::vector<uint8_t> readGreyPng(const std::string& path, int& width) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  std::vector<uint8_t> px(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, px.data())) return {};
+  return spec.nchannels == 1 ? px : std::vector<uint8_t>{};
+}
+
+TEST(Bake, DumpWritesEveryImageAndWhereInterpolationCaptured) {
+  Scene s = courtyardLike();
+  for (float threshold : {-1.0f, 0.0f}) {  // the preset's interpolation; threshold 0 = capture everything
+    BakeOptions o = fastOptions();
+    o.texelsPerMeter = 6.0f;
+    o.interpolationThreshold = threshold;
+    o.dumpDir = testing::TempDir() + "/bake_dump_" + std::to_string(int(threshold));
+    std::filesystem::remove_all(o.dumpDir);
+    BakeReport report;
+    auto level = bakeLevel(s, o, report);
+    ASSERT_TRUE(level.ok()) << level.message();
+    for (const char* f : {"page0/irradiance.exr", "page0/sh.exr", "page0/irradiance_pass1.exr", "page0/valid.png",
+                          "page0/captured.png", "page0/lightmap0.png", "page0/lightmap1.png", "probes.csv"})
+      EXPECT_TRUE(std::filesystem::exists(o.dumpDir + "/" + f)) << f;
+    int width = 0;
+    const std::vector<uint8_t> valid = readGreyPng(o.dumpDir + "/page0/valid.png", width);
+    const std::vector<uint8_t> captured = readGreyPng(o.dumpDir + "/page0/captured.png", width);
+    ASSERT_EQ(captured.size(), valid.size());
+    ASSERT_FALSE(captured.empty());
+    size_t nCaptured = 0, nInterpolated = 0;
+    for (size_t i = 0; i < captured.size(); ++i) {
+      const bool isValid = valid[i] == 255 || valid[i] == 160;
+      EXPECT_EQ(captured[i] != 0, isValid) << i;
+      nCaptured += captured[i] == 255;
+      nInterpolated += captured[i] == 128;
+    }
+    EXPECT_GT(nCaptured, 0u);
+    if (threshold == 0.0f) EXPECT_EQ(nInterpolated, 0u) << "threshold 0 captures every texel";
+    else EXPECT_GT(nInterpolated, nCaptured / 2) << "the preset interpolates a large share of a mostly open courtyard";
+  }
 }
 
 TEST(Bake, GazeboBakesWithoutWarnings) {
