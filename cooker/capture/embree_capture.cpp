@@ -262,7 +262,8 @@ class EmbreeCapture final : public RadianceCapture {
   struct HemisphereTables {
     int rows = 0;
     std::vector<uint32_t> order;
-    std::vector<glm::vec2> column;  // cos, sin of each column's centre φ
+    std::vector<uint16_t> rowOf, colOf;  // of each stratum of `order`
+    std::vector<glm::vec2> column;       // cos, sin of each column's centre φ
   };
   static const HemisphereTables& hemisphereTables(int rows) {
     thread_local HemisphereTables t;
@@ -270,6 +271,12 @@ class EmbreeCapture final : public RadianceCapture {
       const int cols = 3 * rows;
       t.rows = rows;
       t.order = tiledOrder(rows, cols);
+      t.rowOf.resize(t.order.size());
+      t.colOf.resize(t.order.size());
+      for (size_t i = 0; i < t.order.size(); ++i) {
+        t.rowOf[i] = uint16_t(t.order[i] / uint32_t(cols));
+        t.colOf[i] = uint16_t(t.order[i] % uint32_t(cols));
+      }
       t.column.resize(size_t(cols));
       constexpr double kPi = 3.14159265358979323846;
       for (int c = 0; c < cols; ++c) {
@@ -357,9 +364,10 @@ class EmbreeCapture final : public RadianceCapture {
     }
     const float invCols = 1.0f / float(cols);
     size_t n = 0;
-    for (const uint32_t k : tables.order) {
+    for (size_t o = 0; o < tables.order.size(); ++o) {
+      const uint32_t k = tables.order[o];
       if (!keep(size_t(k))) continue;
-      const int r = int(k) / cols, c = int(k) % cols;
+      const int r = tables.rowOf[o], c = tables.colOf[o];
       const uint64_t h = splitmix64(pointHash ^ uint64_t(k));
       const float jx = (float(permCol[size_t(c)]) + float(h & 0xFFFFFF) * (1.0f / 16777216.0f)) * invCols;
       const float jy = (float(permRow[size_t(r)]) + float((h >> 24) & 0xFFFFFF) * (1.0f / 16777216.0f)) * invRows;
@@ -426,41 +434,92 @@ class EmbreeCapture final : public RadianceCapture {
     return std::max(1, int(std::lround(std::sqrt(double(options.hemisphereSamples) / 3.0))));
   }
 
-  // One ray's L1 SH contribution, in double: Y_i(dir) · weight · L. Every path (full trace,
-  // occlusion rays, adaptive batches) adds rays through this, in trace order, so they agree
-  // bit for bit.
-  using ShAccumulator = std::array<glm::dvec3, 4>;
-  static void accumulate(ShAccumulator& acc, const glm::vec3& dir, double weight, const glm::vec3& L) {
-    const glm::dvec3 s = weight * glm::dvec3(L);
-    acc[0] += math::kShY0 * s;
-    acc[1] += (math::kShY1 * double(dir.y)) * s;
-    acc[2] += (math::kShY1 * double(dir.z)) * s;
-    acc[3] += (math::kShY1 * double(dir.x)) * s;
+  // The L1 SH sum of one point's rays, in double, split over 16 lanes: the rays are added 16
+  // at a time in trace order, the j-th of each group to lane j, and the lanes are summed in
+  // order at the end. The lanes' running sums are independent, so a group is added in one
+  // vectorised loop. Every path (full trace, occlusion rays, the adaptive estimator) feeds
+  // its rays this way in trace order, so they agree bit for bit.
+  struct LaneAccumulator {
+    static constexpr size_t kLanes = 16;
+    alignas(64) double v[12][kLanes] = {};  // coefficient c (Y0, Y1·y, Y1·z, Y1·x) × 3 + channel
+    // One group: directions, weights and radiance (0 where a ray carries none) of kLanes rays.
+    void add(const float* x, const float* y, const float* z, const float* w, const float* lr, const float* lg,
+             const float* lb) {
+      addLanes(v, x, y, z, w, lr, lg, lb);
+    }
+    math::Sh1Rgb sum() const {
+      math::Sh1Rgb out;
+      for (int c = 0; c < 4; ++c)
+        for (int ch = 0; ch < 3; ++ch) {
+          double t = 0.0;
+          for (size_t l = 0; l < kLanes; ++l) t += v[c * 3 + ch][l];
+          out.c[size_t(c)][ch] = float(t);
+        }
+      return out;
+    }
+  };
+  static void addLanes(double (*__restrict v)[LaneAccumulator::kLanes], const float* __restrict x,
+                       const float* __restrict y, const float* __restrict z, const float* __restrict w,
+                       const float* __restrict lr, const float* __restrict lg, const float* __restrict lb) {
+    for (size_t l = 0; l < LaneAccumulator::kLanes; ++l) {
+      const double sr = double(w[l]) * double(lr[l]), sg = double(w[l]) * double(lg[l]), sb = double(w[l]) * double(lb[l]);
+      const double y1 = math::kShY1 * double(y[l]), z1 = math::kShY1 * double(z[l]), x1 = math::kShY1 * double(x[l]);
+      v[0][l] += math::kShY0 * sr;
+      v[1][l] += math::kShY0 * sg;
+      v[2][l] += math::kShY0 * sb;
+      v[3][l] += y1 * sr;
+      v[4][l] += y1 * sg;
+      v[5][l] += y1 * sb;
+      v[6][l] += z1 * sr;
+      v[7][l] += z1 * sg;
+      v[8][l] += z1 * sb;
+      v[9][l] += x1 * sr;
+      v[10][l] += x1 * sg;
+      v[11][l] += x1 * sb;
+    }
   }
 
-  // Traces rays [begin, end) of `rays` from `origin` in packets of kPacket (16 rays: the
-  // widest Embree packet; narrower ISAs split it) and calls emit(index, radiance, lit) for
-  // each ray in order; lit = false: an occlusion ray that was blocked (it carries no light).
-  template <class Emit>
+  // One traced group of ≤ 16 rays: their directions (padded), weights and radiance, zero in
+  // the lanes past `count` and wherever a ray carries no light (a blocked occlusion ray).
+  struct RayGroup {
+    size_t base = 0, count = 0;  // rays [base, base + count) of the point's PointRays
+    alignas(64) float x[16], y[16], z[16], w[16], lr[16], lg[16], lb[16];
+  };
+
+  // Traces rays [begin, end) of `rays` from `origin` in packets of 16 (the widest Embree
+  // packet; narrower ISAs split it) and hands each packet's results to onGroup in order.
+  template <class OnGroup>
   void traceRays(const glm::vec3& origin, const PointRays& rays, size_t begin, size_t end, const RadianceFn& radiance,
-                 const CaptureOptions& options, uint64_t& backCount, const Emit& emit) const {
+                 const CaptureOptions& options, uint64_t& backCount, const OnGroup& onGroup) const {
     constexpr size_t kPacket = 16;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacket];
     const SurfaceHit miss;
+    RayGroup g;
     for (size_t base = begin; base < end; base += kPacket) {
       const size_t count = std::min(kPacket, end - base);
+      g.base = base;
+      g.count = count;
+      for (size_t l = 0; l < kPacket; ++l) {
+        g.w[l] = l < count ? rays.weight[base + l] : 0.0f;
+        g.lr[l] = g.lg[l] = g.lb[l] = 0.0f;
+      }
+      auto setRadiance = [&](size_t l, const glm::vec3& L) {
+        g.lr[l] = L.x;
+        g.lg[l] = L.y;
+        g.lb[l] = L.z;
+      };
       if (options.occlusionOnly) {
         alignas(64) RTCRay16 packet;
         fillPacket(packet, valid, origin, rays, base, count, kOccluderMask);
         rtcOccluded16(valid, scene_, &context, &packet);
-        for (size_t l = 0; l < count; ++l) {
-          const size_t r = base + l;
-          const bool blocked = packet.tfar[l] < 0.0f;  // blocked: the hit carries no light
-          emit(r, blocked ? glm::vec3(0.0f) : radiance(miss, rays.dir(r)), !blocked);
-        }
+        for (size_t l = 0; l < count; ++l)
+          if (!(packet.tfar[l] < 0.0f)) setRadiance(l, radiance(miss, rays.dir(base + l)));  // blocked: no light
+        std::memcpy(g.x, packet.dir_x, sizeof g.x);
+        std::memcpy(g.y, packet.dir_y, sizeof g.y);
+        std::memcpy(g.z, packet.dir_z, sizeof g.z);
       } else {
         alignas(64) RTCRayHit16 packet;
         fillPacket(packet.ray, valid, origin, rays, base, count, 0xFFFFFFFFu);
@@ -470,13 +529,17 @@ class EmbreeCapture final : public RadianceCapture {
         }
         rtcIntersect16(valid, scene_, &context, &packet);
         for (size_t l = 0; l < count; ++l) {
-          const size_t r = base + l;
+          const glm::vec3 d = rays.dir(base + l);
           const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.primID[l], packet.hit.u[l],
-                                             packet.hit.v[l], packet.ray.tfar[l], origin, rays.dir(r));
+                                             packet.hit.v[l], packet.ray.tfar[l], origin, d);
           if (hit.backFace) ++backCount;
-          emit(r, radiance(hit, rays.dir(r)), true);
+          setRadiance(l, radiance(hit, d));
         }
+        std::memcpy(g.x, packet.ray.dir_x, sizeof g.x);
+        std::memcpy(g.y, packet.ray.dir_y, sizeof g.y);
+        std::memcpy(g.z, packet.ray.dir_z, sizeof g.z);
       }
+      onGroup(g);
     }
   }
 
@@ -526,12 +589,10 @@ class EmbreeCapture final : public RadianceCapture {
                     uint8_t& stoppedEarly) const {
     const glm::vec3 origin = p.position + p.normal * options.normalOffset;
     const uint64_t key = p.sampleKey == CapturePoint::kIndexKey ? uint64_t(pointIndex) : p.sampleKey;
-    ShAccumulator acc{glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+    thread_local LaneAccumulator acc;
+    acc = LaneAccumulator{};
     thread_local PointRays rays;
     rays.clear();
-    auto finish = [&] {
-      for (int c = 0; c < 4; ++c) out.c[c] = glm::vec3(acc[size_t(c)]);
-    };
     if (options.adaptiveRays && options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
       // First batch: one stratum of every 2×2 block (fewer at odd edges), picked by a hash
       // of the point and the block; its ray stands for the block's nb strata.
@@ -549,47 +610,58 @@ class EmbreeCapture final : public RadianceCapture {
           first[k] = 1;
           blockCount[k] = uint8_t(h * w);
         }
-      thread_local std::vector<glm::vec3> L;  // per ray of `rays`
-      thread_local std::vector<uint8_t> lit;
+      thread_local std::vector<glm::vec3> L;  // per ray of `rays`: the radiance it carries
       L.clear();
-      lit.clear();
-      auto keep = [&](const glm::vec3& v, bool on) {
-        L.push_back(v);
-        lit.push_back(on ? 1 : 0);
+      auto keep = [&](const RayGroup& g) {
+        for (size_t l = 0; l < g.count; ++l) L.push_back({g.lr[l], g.lg[l], g.lb[l]});
       };
       hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, rays);
       const size_t batch = rays.size();
-      traceRays(origin, rays, 0, batch, radiance, options, backCount,
-                [&](size_t, const glm::vec3& v, bool on) { keep(v, on); });
+      traceRays(origin, rays, 0, batch, radiance, options, backCount, keep);
       rayCount += batch;
+      // Feeds rays idx[0..n) (indices into `rays`) to the accumulator in groups of 16, each
+      // weight times scale(ray).
+      auto feed = [&](const auto& index, size_t n, const auto& scale) {
+        RayGroup g;
+        for (size_t base = 0; base < n; base += 16) {
+          for (size_t l = 0; l < 16; ++l) {
+            const bool on = base + l < n;
+            const size_t r = on ? size_t(index(base + l)) : 0;
+            g.x[l] = on ? rays.x[r] : 0.0f;
+            g.y[l] = on ? rays.y[r] : 0.0f;
+            g.z[l] = on ? rays.z[r] : 0.0f;
+            g.w[l] = on ? scale(r) * rays.weight[r] : 0.0f;
+            g.lr[l] = on ? L[r].x : 0.0f;
+            g.lg[l] = on ? L[r].y : 0.0f;
+            g.lb[l] = on ? L[r].z : 0.0f;
+          }
+          acc.add(g.x, g.y, g.z, g.w, g.lr, g.lg, g.lb);
+        }
+      };
       if (unanimous(L, double(std::max(0.0f, options.adaptiveTolerance)))) {
-        for (size_t r = 0; r < batch; ++r)
-          if (lit[r]) accumulate(acc, rays.dir(r), double(blockCount[rays.cell[r]]) * double(rays.weight[r]), L[r]);
+        // nb is 1, 2 or 4: the scaled weights are exact.
+        feed([](size_t i) { return i; }, batch, [&](size_t r) { return float(blockCount[rays.cell[r]]); });
         stoppedEarly = 1;
-        finish();
+        out = acc.sum();
         return;
       }
       // The rest, then the full estimator over every stratum in trace order (as without the option).
       hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, rays);
-      traceRays(origin, rays, batch, rays.size(), radiance, options, backCount,
-                [&](size_t, const glm::vec3& v, bool on) { keep(v, on); });
+      traceRays(origin, rays, batch, rays.size(), radiance, options, backCount, keep);
       rayCount += rays.size() - batch;
       thread_local std::vector<uint32_t> rayOf;  // stratum -> index in rays
       rayOf.assign(first.size(), 0);
       for (size_t r = 0; r < rays.size(); ++r) rayOf[rays.cell[r]] = uint32_t(r);
-      for (const uint32_t k : hemisphereTables(rows).order) {
-        const size_t r = rayOf[k];
-        if (lit[r]) accumulate(acc, rays.dir(r), double(rays.weight[r]), L[r]);
-      }
-      finish();
+      const std::vector<uint32_t>& order = hemisphereTables(rows).order;
+      feed([&](size_t i) { return rayOf[order[i]]; }, order.size(), [](size_t) { return 1.0f; });
+      out = acc.sum();
       return;
     }
     pointDirections(p, key, layout, options, rays);
     rayCount += rays.size();
-    traceRays(origin, rays, 0, rays.size(), radiance, options, backCount, [&](size_t r, const glm::vec3& v, bool on) {
-      if (on) accumulate(acc, rays.dir(r), double(rays.weight[r]), v);
-    });
-    finish();
+    traceRays(origin, rays, 0, rays.size(), radiance, options, backCount,
+              [&](const RayGroup& g) { acc.add(g.x, g.y, g.z, g.w, g.lr, g.lg, g.lb); });
+    out = acc.sum();
   }
 
   SurfaceHit describeHit(unsigned geomID, unsigned primID, float u, float v, float tfar, const glm::vec3& origin,
