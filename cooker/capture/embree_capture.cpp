@@ -26,6 +26,7 @@ struct GeometryInfo {
   int shapeLight = -1;
   std::vector<float> positions;    // xyz per vertex (Embree reads it in place, padded)
   std::vector<uint32_t> indices;   // 3 per triangle
+  std::vector<glm::vec3> normals;  // unit geometric normal per triangle (front: counter-clockwise)
 };
 
 uint64_t splitmix64(uint64_t x) {
@@ -189,6 +190,14 @@ class EmbreeCapture final : public RadianceCapture {
   }
 
   void addTriangles(GeometryInfo g) {
+    g.normals.resize(g.indices.size() / 3);
+    for (size_t t = 0; t < g.normals.size(); ++t) {
+      auto vtx = [&](uint32_t vi) { return glm::vec3(g.positions[vi * 3], g.positions[vi * 3 + 1], g.positions[vi * 3 + 2]); };
+      const glm::vec3 a = vtx(g.indices[t * 3]), b = vtx(g.indices[t * 3 + 1]), c = vtx(g.indices[t * 3 + 2]);
+      const glm::vec3 ng = glm::cross(b - a, c - a);  // counter-clockwise front, as glTF
+      const float len = glm::length(ng);
+      g.normals[t] = len > 0.0f ? ng / len : glm::vec3(0.0f);
+    }
     g.positions.push_back(0.0f);  // Embree reads vertex buffers 16 bytes at a time
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, g.positions.data(), 0,
@@ -680,12 +689,7 @@ class EmbreeCapture final : public RadianceCapture {
     if (g.kind == SurfaceHit::Kind::ShapeLight && g.indices.empty()) {
       hit.geometricNormal = glm::normalize(hit.position - glm::vec3(g.positions[0], g.positions[1], g.positions[2]));
     } else {
-      const uint32_t* tri = &g.indices[size_t(primID) * 3];
-      auto vtx = [&](uint32_t vi) { return glm::vec3(g.positions[vi * 3], g.positions[vi * 3 + 1], g.positions[vi * 3 + 2]); };
-      glm::vec3 a = vtx(tri[0]), b = vtx(tri[1]), c = vtx(tri[2]);
-      glm::vec3 ng = glm::cross(b - a, c - a);  // counter-clockwise front, as glTF
-      float len = glm::length(ng);
-      hit.geometricNormal = len > 0.0f ? ng / len : glm::vec3(0.0f);
+      hit.geometricNormal = g.normals[primID];
     }
     hit.backFace = glm::dot(hit.geometricNormal, dir) > 0.0f;
     return hit;
