@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "cooker/radiosity/direct_light.h"
 #include "cooker/radiosity/sky.h"
@@ -16,6 +17,23 @@ namespace glim::cook {
 namespace {
 
 constexpr float kInvPi = 0.318309886183790672f;
+
+// Runs fn(chunk, begin, end) over `count` items split into contiguous chunks, one thread per
+// chunk (threadOption 0 = all cores; small counts run on the calling thread). Callers merge
+// per-chunk results in chunk order, so what they compute does not depend on the thread count.
+template <class Fn>
+void runChunks(size_t count, int threadOption, const Fn& fn) {
+  size_t threads = threadOption > 0 ? size_t(threadOption) : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min(threads, std::max<size_t>(1, count / 4096));
+  if (threads <= 1) {
+    fn(size_t(0), size_t(0), count);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] { fn(t, count * t / threads, count * (t + 1) / threads); });
+  for (std::thread& th : pool) th.join();
+}
 
 // The bake points: valid lightmap texels, then vertices of static meshes without a lightmap.
 struct BakePoints {
@@ -32,7 +50,7 @@ struct BakePoints {
   std::vector<float> texelSpacing;  // texel points: metres between neighbouring texels (1 / achieved density)
 };
 
-BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels) {
+BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels, int threads) {
   BakePoints b;
   b.pointOfTexel.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
@@ -47,12 +65,18 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
       b.texelSpacing.push_back(density > 0.0f ? 1.0f / density : 0.0f);
       b.points.push_back({t.position, t.geometricNormal, false});
       b.normals.push_back(t.normal);
-      const Instance& inst = scene.instances[size_t(t.instance)];
-      b.materials.push_back(surfaceMaterialAt(scene, inst.mesh, t.primitive, t.triangle, t.barycentric));
       b.texelOf.emplace_back(int(pg), i);
     }
   }
   b.texelCount = b.points.size();
+  b.materials.resize(b.texelCount);
+  runChunks(b.texelCount, threads, [&](size_t, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const LightmapTexel& t = texels.pages[size_t(b.texelOf[i].first)].texels[b.texelOf[i].second];
+      b.materials[i] = surfaceMaterialAt(scene, scene.instances[size_t(t.instance)].mesh, t.primitive, t.triangle,
+                                         t.barycentric);
+    }
+  });
   b.vertexBase.resize(scene.instances.size());
   for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
     const Instance& inst = scene.instances[ii];
@@ -218,64 +242,80 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
   };
   for (int step = coarse / 2; step >= 1; step /= 2) {
     for (int phase = oneSided ? 1 : 0; phase <= (oneSided ? 2 : 0); ++phase) {
+      // Decided in parallel over contiguous texel ranges, merged in texel order.
+      struct Decisions {
+        std::vector<Choice> interpolate;
+        std::vector<size_t> capture;
+        size_t atEdges = 0, byValue = 0;
+      };
+      std::vector<Decisions> parts(std::max(1, co.threads > 0 ? co.threads : int(std::thread::hardware_concurrency())));
+      runChunks(b.texelCount, int(parts.size()), [&](size_t chunk, size_t begin, size_t end) {
+        Decisions& d = parts[chunk];
+        for (size_t i = begin; i < end; ++i) {
+          const glm::ivec2 p = coords(i);
+          if (p.x % step || p.y % step) continue;
+          const bool oddX = (p.x / step) % 2 != 0, oddY = (p.y / step) % 2 != 0;
+          if (!oddX && !oddY) continue;  // on the coarser grid: done
+          const bool centre = oddX && oddY;
+          if ((phase == 1 && !centre) || (phase == 2 && centre)) continue;
+          // Candidate neighbour sets, the full one first.
+          std::array<std::array<glm::ivec2, 4>, 3> sets{};
+          std::array<int, 3> counts{};
+          int candidates = 0;
+          if (centre) {
+            int count = 0;
+            for (int dy : {-step, step})
+              for (int dx : {-step, step}) sets[0][size_t(count++)] = p + glm::ivec2(dx, dy);
+            counts[0] = count;
+            candidates = 1;
+            if (oneSided) {
+              sets[1][0] = p + glm::ivec2(-step, -step);
+              sets[1][1] = p + glm::ivec2(step, step);
+              sets[2][0] = p + glm::ivec2(step, -step);
+              sets[2][1] = p + glm::ivec2(-step, step);
+              counts[1] = counts[2] = 2;
+              candidates = 3;
+            }
+          } else {
+            const glm::ivec2 along = oddX ? glm::ivec2(step, 0) : glm::ivec2(0, step);
+            const glm::ivec2 across = oddX ? glm::ivec2(0, step) : glm::ivec2(step, 0);
+            sets[0][0] = p - along;
+            sets[0][1] = p + along;
+            counts[0] = 2;
+            candidates = 1;
+            if (oneSided) {
+              sets[1][0] = p - across;
+              sets[1][1] = p + across;
+              counts[1] = 2;
+              candidates = 2;
+            }
+          }
+          Refine why = Refine::Geometry;
+          int chosen = -1;
+          for (int s = 0; s < candidates && chosen < 0; ++s) {
+            const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, threshold,
+                                            floorL0);
+            if (r == Refine::No) {
+              chosen = s;
+            } else if (r == Refine::Value) {
+              why = r;  // neighbours that are there but disagree: capture
+              break;    // (the other pairs are only for neighbours that are missing)
+            }
+          }
+          if (chosen >= 0) {
+            d.interpolate.push_back({i, sets[size_t(chosen)], counts[size_t(chosen)]});
+          } else {
+            d.capture.push_back(i);
+            ++(why == Refine::Geometry ? d.atEdges : d.byValue);
+          }
+        }
+      });
       std::vector<Choice> interpolate;
-      for (size_t i = 0; i < b.texelCount; ++i) {
-        const glm::ivec2 p = coords(i);
-        if (p.x % step || p.y % step) continue;
-        const bool oddX = (p.x / step) % 2 != 0, oddY = (p.y / step) % 2 != 0;
-        if (!oddX && !oddY) continue;  // on the coarser grid: done
-        const bool centre = oddX && oddY;
-        if ((phase == 1 && !centre) || (phase == 2 && centre)) continue;
-        // Candidate neighbour sets, the full one first.
-        std::array<std::array<glm::ivec2, 4>, 3> sets{};
-        std::array<int, 3> counts{};
-        int candidates = 0;
-        if (centre) {
-          int count = 0;
-          for (int dy : {-step, step})
-            for (int dx : {-step, step}) sets[0][size_t(count++)] = p + glm::ivec2(dx, dy);
-          counts[0] = count;
-          candidates = 1;
-          if (oneSided) {
-            sets[1][0] = p + glm::ivec2(-step, -step);
-            sets[1][1] = p + glm::ivec2(step, step);
-            sets[2][0] = p + glm::ivec2(step, -step);
-            sets[2][1] = p + glm::ivec2(-step, step);
-            counts[1] = counts[2] = 2;
-            candidates = 3;
-          }
-        } else {
-          const glm::ivec2 along = oddX ? glm::ivec2(step, 0) : glm::ivec2(0, step);
-          const glm::ivec2 across = oddX ? glm::ivec2(0, step) : glm::ivec2(step, 0);
-          sets[0][0] = p - along;
-          sets[0][1] = p + along;
-          counts[0] = 2;
-          candidates = 1;
-          if (oneSided) {
-            sets[1][0] = p - across;
-            sets[1][1] = p + across;
-            counts[1] = 2;
-            candidates = 2;
-          }
-        }
-        Refine why = Refine::Geometry;
-        int chosen = -1;
-        for (int s = 0; s < candidates && chosen < 0; ++s) {
-          const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, threshold,
-                                          floorL0);
-          if (r == Refine::No) {
-            chosen = s;
-          } else if (r == Refine::Value) {
-            why = r;  // neighbours that are there but disagree: capture
-            break;    // (the other pairs are only for neighbours that are missing)
-          }
-        }
-        if (chosen >= 0) {
-          interpolate.push_back({i, sets[size_t(chosen)], counts[size_t(chosen)]});
-        } else {
-          batch.push_back(i);
-          ++(why == Refine::Geometry ? out.refinedAtEdges : out.refinedByValue);
-        }
+      for (const Decisions& d : parts) {
+        interpolate.insert(interpolate.end(), d.interpolate.begin(), d.interpolate.end());
+        batch.insert(batch.end(), d.capture.begin(), d.capture.end());
+        out.refinedAtEdges += d.atEdges;
+        out.refinedByValue += d.byValue;
       }
       // Means are written after every decision of this phase: decisions read earlier phases only.
       for (const Choice& ch : interpolate) {
@@ -303,7 +343,7 @@ struct RadianceField {
 };
 
 RadianceField makeField(const BakePoints& b, const std::vector<glm::vec3>& lo, int pageCount, int pageSize,
-                        int dilationPasses) {
+                        int dilationPasses, int threads) {
   RadianceField f;
   f.pageSize = pageSize;
   f.perPoint = lo;
@@ -314,7 +354,7 @@ RadianceField makeField(const BakePoints& b, const std::vector<glm::vec3>& lo, i
     f.pages[size_t(b.texelOf[i].first)][b.texelOf[i].second] = lo[i];
     valid[size_t(b.texelOf[i].first)][b.texelOf[i].second] = 1;
   }
-  for (size_t pg = 0; pg < f.pages.size(); ++pg) dilate(f.pages[pg], valid[pg], pageSize, dilationPasses);
+  for (size_t pg = 0; pg < f.pages.size(); ++pg) dilate(f.pages[pg], valid[pg], pageSize, dilationPasses, threads);
   return f;
 }
 
@@ -412,12 +452,13 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   out.valid.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
   out.captured.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
 
-  BakePoints pts = gatherPoints(scene, atlas, texels);
+  BakePoints pts = gatherPoints(scene, atlas, texels, options.threads);
   if (pts.texelCount == 0) {
     out.notes.push_back("lightmap: skipped, no lightmapped texels");
     return out;
   }
   const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
+  const int threadCount = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   CaptureOptions co;
   co.cubeResolution = options.cubeResolution;
   co.jitter = options.jitter;
@@ -453,7 +494,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     passOptions.occlusionOnly = pass == 1 && !emissiveGeometry && scene.shapeLights.empty();
     const RadianceField field = passOptions.occlusionOnly
                                     ? RadianceField{}
-                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
+                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
     HitShader shader(scene, atlas, pts, field, seesEmitters);
     AdaptiveResult r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
                                        options.interpolationThreshold, options.oneSidedInterpolation);
@@ -528,11 +569,11 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
     }
     auto fin = std::make_shared<FinalLighting>();
-    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses);
+    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
     fin->points = std::move(pts);  // the bake is done with them
     out.final = std::move(fin);
   }
-  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses);
+  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, threadCount);
   return out;
 }
 

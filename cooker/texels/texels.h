@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstdint>
+#include <algorithm>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -63,13 +65,17 @@ struct BackFaceOptions {
 size_t invalidateBackFacingTexels(TexelSet& texels, const RadianceCapture& capture, const BackFaceOptions& options);
 
 // Fills invalid/empty texels from their valid 8-neighbours (mean), `passes` rings
-// deep; `valid` grows with every pass. Deterministic (each pass reads the previous).
+// deep; `valid` grows with every pass. Deterministic (each pass reads the previous), and
+// the same whatever `threads` (row ranges of a pass are scanned in parallel, each texel's
+// mean from the previous pass's values).
 template <class T>
-void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int passes) {
-  std::vector<std::pair<size_t, T>> filled;  // this pass's new texels, written after the pass
-  for (int pass = 0; pass < passes; ++pass) {
-    filled.clear();
-    for (int y = 0; y < size; ++y) {
+void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int passes, int threads = 1) {
+  const int bands = std::max(1, std::min(threads, size / 64));
+  std::vector<std::vector<std::pair<size_t, T>>> filled(static_cast<size_t>(bands));  // a pass's new texels, per band
+  auto scan = [&](int band) {
+    std::vector<std::pair<size_t, T>>& out = filled[size_t(band)];
+    out.clear();
+    for (int y = size * band / bands; y < size * (band + 1) / bands; ++y) {
       for (int x = 0; x < size; ++x) {
         size_t i = size_t(y) * size_t(size) + size_t(x);
         if (valid[i]) continue;
@@ -85,14 +91,27 @@ void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int p
             ++count;
           }
         }
-        if (count > 0) filled.emplace_back(i, sum * (1.0f / float(count)));
+        if (count > 0) out.emplace_back(i, sum * (1.0f / float(count)));
       }
     }
-    if (filled.empty()) break;
-    for (const auto& [i, v] : filled) {
-      values[i] = v;
-      valid[i] = 1;
+  };
+  for (int pass = 0; pass < passes; ++pass) {
+    if (bands == 1) {
+      scan(0);
+    } else {
+      std::vector<std::thread> pool;
+      for (int band = 0; band < bands; ++band) pool.emplace_back(scan, band);
+      for (std::thread& t : pool) t.join();
     }
+    bool any = false;
+    for (const auto& band : filled) {
+      for (const auto& [i, v] : band) {
+        values[i] = v;
+        valid[i] = 1;
+      }
+      any |= !band.empty();
+    }
+    if (!any) break;
   }
 }
 

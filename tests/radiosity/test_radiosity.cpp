@@ -357,6 +357,31 @@ TEST(Radiosity, OneSidedInterpolationNeverCrossesAChartBorderAndCapturesFewerEdg
   expectMatchesFullCapture(oneSided, full);
 }
 
+TEST(Radiosity, ALargeBakeIsBitIdenticalForOneAndThreeThreads) {
+  // Enough texels that the interpolation decisions, the material gather and the dilation
+  // really split over threads (chunks of at least 4,096 texels, bands of at least 64 rows).
+  Scene s = skyAndBoxScene();
+  RadiosityOptions ro;
+  ro.cubeResolution = 4;
+  ro.bounces = 1;
+  ro.sampler = CaptureSampler::Hemisphere;
+  ro.interpolationPasses = 3;
+  ro.interpolationThreshold = 0.05f;
+  ro.oneSidedInterpolation = true;
+  ro.threads = 1;
+  Baked a = bake(s, 24.0f, ro);
+  ro.threads = 3;
+  Baked c = bake(s, 24.0f, ro);
+  ASSERT_GE(a.lighting.pageSize, 3 * 64);
+  size_t valid = 0;
+  for (const auto& page : a.lighting.captured)
+    for (uint8_t v : page) valid += v;
+  EXPECT_GT(a.lighting.passes.front().captured + a.lighting.passes.front().interpolated, size_t(3 * 4096));
+  EXPECT_GT(valid, 0u);
+  EXPECT_TRUE(sameSh(a.lighting, c.lighting));
+  EXPECT_EQ(a.lighting.captured, c.lighting.captured);
+}
+
 TEST(Radiosity, AdaptiveRaysAndOneSidedInterpolationAreBitIdenticalWhateverTheThreadCount) {
   Scene s = skyAndBoxScene();
   RadiosityOptions ro;
