@@ -251,10 +251,9 @@ class EmbreeCapture final : public RadianceCapture {
   };
 
   // Trace order of the R × 3R hemisphere strata or the N × N texels of a cube face: 4 × 4
-  // tiles, row-major inside a tile and from tile to tile. Neighbouring rays then point
-  // nearly the same way, so each 16-ray packet (or each run of a stream) stays coherent
-  // through Embree's BVH: 1.4× the rays/s of plain row-major order on the gazebo
-  // (docs/performance.md "Ray order").
+  // tiles, row-major inside a tile and from tile to tile. Neighbouring rays then point nearly
+  // the same way, so each 16-ray packet stays coherent through Embree's BVH: 1.4× the rays/s
+  // of one row-major stream on the gazebo (docs/bake.md "Capture", ray order and packets).
   static std::vector<uint32_t> tiledOrder(int rows, int cols) {
     std::vector<uint32_t> order;
     order.reserve(size_t(rows) * size_t(cols));
@@ -271,7 +270,7 @@ class EmbreeCapture final : public RadianceCapture {
   struct HemisphereTables {
     int rows = 0;
     std::vector<uint32_t> order;
-    std::vector<uint16_t> rowOf, colOf;  // of each stratum of `order`
+    std::vector<uint32_t> rowOf, colOf;  // of each stratum of `order`
     std::vector<glm::vec2> column;       // cos, sin of each column's centre φ
   };
   static const HemisphereTables& hemisphereTables(int rows) {
@@ -283,8 +282,8 @@ class EmbreeCapture final : public RadianceCapture {
       t.rowOf.resize(t.order.size());
       t.colOf.resize(t.order.size());
       for (size_t i = 0; i < t.order.size(); ++i) {
-        t.rowOf[i] = uint16_t(t.order[i] / uint32_t(cols));
-        t.colOf[i] = uint16_t(t.order[i] % uint32_t(cols));
+        t.rowOf[i] = t.order[i] / uint32_t(cols);
+        t.colOf[i] = t.order[i] % uint32_t(cols);
       }
       t.column.resize(size_t(cols));
       constexpr double kPi = 3.14159265358979323846;
@@ -376,7 +375,7 @@ class EmbreeCapture final : public RadianceCapture {
     for (size_t o = 0; o < tables.order.size(); ++o) {
       const uint32_t k = tables.order[o];
       if (!keep(size_t(k))) continue;
-      const int r = tables.rowOf[o], c = tables.colOf[o];
+      const int r = int(tables.rowOf[o]), c = int(tables.colOf[o]);
       const uint64_t h = splitmix64(pointHash ^ uint64_t(k));
       const float jx = (float(permCol[size_t(c)]) + float(h & 0xFFFFFF) * (1.0f / 16777216.0f)) * invCols;
       const float jy = (float(permRow[size_t(r)]) + float((h >> 24) & 0xFFFFFF) * (1.0f / 16777216.0f)) * invRows;

@@ -65,7 +65,7 @@ struct CaptureOptions {
   CaptureSampler sampler = CaptureSampler::Cube;
   int hemisphereSamples = 0;  // Hemisphere: rays per point, rounded to 3R²; 0 = 3N² (the cube's hemisphere)
   // Every hit carries no light (a sky-only pass with no emissive geometry or shape light):
-  // trace occlusion rays (any hit, rtcOccluded1M) and call the radiance function for misses
+  // trace occlusion rays (any hit, rtcOccluded16) and call the radiance function for misses
   // only. Same result as a full trace; backFaceFraction is not measured (0).
   bool occlusionOnly = false;
   // Adaptive ray count (Hemisphere sampler, points without fullSphere; docs/bake.md "Adaptive
