@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 #include "bake_scenes.h"
 #include "cooker/capture/embree_capture.h"
@@ -37,6 +38,16 @@ Baked bake(const Scene& s, float texelsPerMeter, RadiosityOptions ro) {
   b.lighting = bakeLightmap(s, b.atlas, b.texels, **capture, ro);
   b.irradiance = accumulatedIrradiance(b.lighting, b.texels);
   return b;
+}
+
+// The same bake on threadsA and on threadsB threads (determinism tests).
+std::pair<Baked, Baked> bakeOnThreads(const Scene& s, float texelsPerMeter, RadiosityOptions ro, int threadsA,
+                                      int threadsB) {
+  ro.threads = threadsA;
+  Baked a = bake(s, texelsPerMeter, ro);
+  ro.threads = threadsB;
+  Baked b = bake(s, texelsPerMeter, ro);
+  return {std::move(a), std::move(b)};
 }
 
 TEST(Radiosity, WhiteFurnace) {
@@ -158,10 +169,7 @@ TEST(Radiosity, BitIdenticalWhateverTheThreadCount) {
   ro.cubeResolution = 8;
   ro.bounces = 2;
   ro.jitter = true;
-  ro.threads = 1;
-  Baked a = bake(s, 2.0f, ro);
-  ro.threads = 2;
-  Baked c = bake(s, 2.0f, ro);
+  auto [a, c] = bakeOnThreads(s, 2.0f, ro, 1, 2);
   ASSERT_EQ(a.lighting.sh.size(), c.lighting.sh.size());
   for (size_t pg = 0; pg < a.lighting.sh.size(); ++pg)
     EXPECT_EQ(std::memcmp(a.lighting.sh[pg].data(), c.lighting.sh[pg].data(), a.lighting.sh[pg].size() * sizeof(a.lighting.sh[pg][0])), 0);
@@ -328,10 +336,7 @@ TEST(Radiosity, InterpolatedBakeIsBitIdenticalWhateverTheThreadCount) {
   ro.sampler = CaptureSampler::Hemisphere;
   ro.interpolationPasses = 2;
   ro.interpolationThreshold = 0.05f;
-  ro.threads = 1;
-  Baked a = bake(s, 4.0f, ro);
-  ro.threads = 2;
-  Baked c = bake(s, 4.0f, ro);
+  auto [a, c] = bakeOnThreads(s, 4.0f, ro, 1, 2);
   EXPECT_TRUE(sameSh(a.lighting, c.lighting));
   EXPECT_GT(a.lighting.passes.front().interpolated, 0u);
 }
@@ -368,10 +373,7 @@ TEST(Radiosity, ALargeBakeIsBitIdenticalForOneAndThreeThreads) {
   ro.interpolationPasses = 3;
   ro.interpolationThreshold = 0.05f;
   ro.oneSidedInterpolation = true;
-  ro.threads = 1;
-  Baked a = bake(s, 24.0f, ro);
-  ro.threads = 3;
-  Baked c = bake(s, 24.0f, ro);
+  auto [a, c] = bakeOnThreads(s, 24.0f, ro, 1, 3);
   ASSERT_GE(a.lighting.pageSize, 3 * 64);
   size_t valid = 0;
   for (const auto& page : a.lighting.captured)
@@ -393,10 +395,7 @@ TEST(Radiosity, AdaptiveRaysAndOneSidedInterpolationAreBitIdenticalWhateverTheTh
   ro.oneSidedInterpolation = true;
   ro.adaptiveRays = true;
   ro.adaptiveTolerance = 0.05f;
-  ro.threads = 1;
-  Baked a = bake(s, 4.0f, ro);
-  ro.threads = 2;
-  Baked c = bake(s, 4.0f, ro);
+  auto [a, c] = bakeOnThreads(s, 4.0f, ro, 1, 2);
   EXPECT_TRUE(sameSh(a.lighting, c.lighting));
   EXPECT_GT(a.lighting.passes.front().interpolated, 0u);
   size_t early = 0;
