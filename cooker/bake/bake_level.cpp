@@ -95,169 +95,192 @@ Status dump(const std::string& dir, const LightmapLighting& lighting, const Texe
 
 }  // namespace
 
-LightmapCapturePreset lightmapCapturePreset(BakeQuality quality) {
-  // Measured on the gazebo's sky occlusion (docs/performance.md): at the same ray count the
-  // hemisphere sampler has 0.54-0.74x the plain cube's RMSE and no bias, and 2 levels of
-  // interpolation at 5 % skip 40-67 % of the texels without raising the RMSE.
-  LightmapCapturePreset p;
-  p.sampler = CaptureSampler::Hemisphere;
-  p.interpolationPasses = 2;
-  p.interpolationThreshold = quality == BakeQuality::High ? 0.02f : 0.05f;
-  return p;
+
+namespace {
+
+void setMeta(std::vector<std::pair<std::string, std::string>>& entries, const std::string& key, const std::string& value) {
+  for (auto& [k, v] : entries)
+    if (k == key) {
+      v = value;
+      return;
+    }
+  entries.emplace_back(key, value);
 }
 
-Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report) {
-  auto start = std::chrono::steady_clock::now();
-  StageTimer timer(report);
-  const std::string name = scene.sourcePath.empty() ? "scene" : std::filesystem::path(scene.sourcePath).filename().string();
-  if (options.cubeResolution < 0 || options.cubeResolution > 512)
-    return makeError(name + ": --cube-res must be in [1, 512], got " + std::to_string(options.cubeResolution));
-  if (options.bounces < -1 || options.bounces > 1000)
-    return makeError(name + ": --bounces must be auto or in [0, 1000], got " + std::to_string(options.bounces));
-  if (options.threads < 0 || options.threads > 4096)
-    return makeError(name + ": --threads must be in [0, 4096], got " + std::to_string(options.threads));
-  if (options.hemisphereSamples < 0 || options.hemisphereSamples > 1 << 20)
-    return makeError(name + ": --samples must be in [1, 1048576], got " + std::to_string(options.hemisphereSamples));
-  if (options.interpolationPasses < -1 || options.interpolationPasses > 8)
-    return makeError(name + ": --interpolation must be in [0, 8], got " + std::to_string(options.interpolationPasses));
-  if (!(options.interpolationThreshold >= -1.0f) || options.interpolationThreshold > 10.0f ||
-      (options.interpolationThreshold < 0.0f && options.interpolationThreshold != -1.0f))
-    return makeError(name + ": --interpolation-threshold must be in [0, 10], got " + fmt(options.interpolationThreshold));
-  if (!(options.adaptiveTolerance <= 1.0f) || (options.adaptiveTolerance < 0.0f && options.adaptiveTolerance != -1.0f))
-    return makeError(name + ": --adaptive-tolerance must be in [0, 1], got " + fmt(options.adaptiveTolerance));
+std::string sceneName(const Scene& scene) {
+  return scene.sourcePath.empty() ? "scene" : std::filesystem::path(scene.sourcePath).filename().string();
+}
 
-  std::vector<uint32_t> levelInstanceOf;
-  auto packed = pack::packScene(scene, options.pack, &levelInstanceOf);
-  if (!packed) return packed.error();
-  format::Level level = std::move(*packed);
-  timer.done("pack");
+// Everything the lighting stages add to a packed level; independent of the target but for
+// the atlas, whose page limit is the target's.
+struct BakedLighting {
+  AtlasLayout atlas;
+  bool lightmapped = false;
+  std::vector<format::LightmapPage> pages;
+  std::optional<format::StaticShadow> dfRecord;
+  std::vector<format::ProbeGrid> probeGrids;
+  uint32_t bakedEffects = 0;
+  float lumaMax = 0.0f;
+  float texelsPerMeter = 0.0f;
+  uint32_t bounceCount = 0;
+  std::vector<std::pair<std::string, std::string>> meta;  // set on the level in this order
+  BakeReport report;  // the lighting's part
+};
 
-  const pack::TargetProfile& profile = pack::targetProfile(options.pack.target);
+Result<AtlasLayout> layoutAtlas(const Scene& scene, const BakePlan& plan, format::Target target) {
+  AtlasLayout empty;
+  if (!plan.on(Effect::Lightmap)) return empty;
   AtlasOptions ao;
-  ao.texelsPerMeter = options.texelsPerMeter > 0.0f ? options.texelsPerMeter : scene.texelsPerMeter.value_or(4.0f);
-  ao.maxPageSize = int(profile.maxLightmapPage);
+  ao.texelsPerMeter = plan.settings.texelsPerMeter;
+  ao.maxPageSize = int(pack::targetProfile(target).maxLightmapPage);
   auto atlas = packAtlas(scene, ao);
-  if (!atlas) return makeError(name + ": " + atlas.message());
-  for (const std::string& w : atlas->warnings) report.warnings.push_back(name + ": " + w);
-  report.pages = atlas->pageCount;
-  report.pageSize = atlas->pageSize;
-  report.occupancy = atlas->occupancy;
+  if (!atlas) return makeError(sceneName(scene) + ": " + atlas.message());
+  return atlas;
+}
+
+bool sameAtlas(const AtlasLayout& a, const AtlasLayout& b) {
+  if (a.pageSize != b.pageSize || a.pageCount != b.pageCount || a.entries.size() != b.entries.size()) return false;
+  for (size_t i = 0; i < a.entries.size(); ++i) {
+    const AtlasEntry &x = a.entries[i], &y = b.entries[i];
+    if (x.instance != y.instance || x.page != y.page || x.x != y.x || x.y != y.y || x.width != y.width ||
+        x.height != y.height || x.scale != y.scale || x.offset != y.offset || x.texelsPerMeter != y.texelsPerMeter)
+      return false;
+  }
+  return true;
+}
+
+Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, const BakeOptions& options,
+                                   AtlasLayout atlasIn, BakeDetail* detail) {
+  const std::string name = sceneName(scene);
+  const BakeSettings& st = plan.settings;
+  BakedLighting out;
+  out.atlas = std::move(atlasIn);
+  const AtlasLayout& atlas = out.atlas;
+  BakeReport& report = out.report;
+  StageTimer timer(report);
+  for (const std::string& w : atlas.warnings) report.warnings.push_back(name + ": " + w);
+  report.pages = atlas.pageCount;
+  report.pageSize = atlas.pageSize;
+  report.occupancy = atlas.occupancy;
+  report.work.atlasInstances = atlas.entries.size();
   timer.done("atlas");
+  auto setMeta = [&](const std::string& k, const std::string& v) { cook::setMeta(out.meta, k, v); };
 
-  auto setMeta = [&](const std::string& key, const std::string& value) {
-    for (auto& [k, v] : level.meta.entries)
-      if (k == key) { v = value; return; }
-    level.meta.entries.emplace_back(key, value);
-  };
+  const bool lightmapped = plan.on(Effect::Lightmap) && !atlas.entries.empty();
+  const bool probes = plan.on(Effect::Probes);
+  const PunctualLight* sun = scene.sun();
+  // The sun's shadow map serves the distance field and the probes' sun visibility; forcing
+  // the static shadow off leaves the probes one ray each.
+  const bool shadowMapNeeded = sun && options.effect(Effect::StaticShadow) != EffectMode::Off &&
+                               (plan.on(Effect::StaticShadow) || probes);
+  std::unique_ptr<RadianceCapture> capture;
+  if (lightmapped || probes) {
+    auto c = makeEmbreeCapture(scene);
+    if (!c) return makeError(name + ": " + c.message());
+    capture = std::move(*c);
+    timer.done("ray-tracing scene");
+  }
+  report.cubeResolution = st.cubeResolution;
 
-  auto capture = makeEmbreeCapture(scene);
-  if (!capture) return makeError(name + ": " + capture.message());
-  timer.done("ray-tracing scene");
-
-  const int cubeResolution = options.cubeResolution > 0 ? options.cubeResolution
-                             : options.quality == BakeQuality::Draft ? 16
-                             : options.quality == BakeQuality::High  ? 64
-                                                                     : 32;
-  report.cubeResolution = cubeResolution;
-
-  // The whole-level shadow map from the sun: the distance field's and the probes' static shadow.
   std::optional<ShadowMap> shadowMap;
   DistanceFieldOptions dfo;
-  dfo.mode = options.staticShadowRays ? DistanceFieldOptions::Mode::Rays : DistanceFieldOptions::Mode::ShadowMap;
-  dfo.threads = options.threads;
-  if (scene.sun()) {
+  dfo.mode = st.staticShadowRays ? DistanceFieldOptions::Mode::Rays : DistanceFieldOptions::Mode::ShadowMap;
+  dfo.threads = st.threads;
+  if (shadowMapNeeded) {
     ShadowMapOptions mo;
-    mo.resolution = options.shadowMapResolution > 0 ? options.shadowMapResolution
-                    : options.quality == BakeQuality::Draft ? 4096 : 8192;
-    mo.threads = options.threads;
+    mo.resolution = st.shadowMapResolution;
+    mo.threads = st.threads;
     auto map = renderSunShadowMap(scene, mo);
     if (map) {
       shadowMap = std::move(*map);
+      report.work.shadowMapTexels = uint64_t(shadowMap->size) * uint64_t(shadowMap->size);
       timer.done("shadow map");
     } else {
       report.notes.push_back("static shadow: skipped, " + map.message());
     }
   } else {
-    report.notes.push_back("static shadow: skipped, the scene has no directional light");
+    report.notes.push_back("static shadow: skipped, " + plan[Effect::StaticShadow].reason);
   }
-  std::vector<std::vector<uint8_t>> shadowDf;
-  std::optional<ShadowDistanceField> distanceField;
 
   LightmapLighting lighting;
   TexelSet texels;
-  EncodedLightmap encoded;
-  const bool lightmapped = !atlas->entries.empty();
+  std::optional<ShadowDistanceField> distanceField;
   if (!lightmapped) {
-    report.notes.push_back("lightmap: skipped, nothing is lightmapped (no static instance has TEXCOORD_1)");
-    setMeta("lighting", "not baked: no static instance has lightmap UVs (TEXCOORD_1)");
+    const std::string why = plan.on(Effect::Lightmap) ? "no lightmapped instance has lightmap UVs with an area"
+                                                      : plan[Effect::Lightmap].reason;
+    report.notes.push_back("lightmap: skipped, " + why);
+    setMeta("lighting", "not baked: " + why);
   } else {
-    texels = rasterizeTexels(scene, *atlas);
+    texels = rasterizeTexels(scene, atlas);
     BackFaceOptions bo;
-    bo.threads = options.threads;
+    bo.threads = st.threads;
     bo.normalOffset = defaultNormalOffset(scene);
-    invalidateBackFacingTexels(texels, **capture, bo);
+    invalidateBackFacingTexels(texels, *capture, bo);
     TexelStats ts = texels.stats();
     report.texels = ts.covered + ts.conservative + ts.invalid;
     report.validTexels = ts.valid();
     report.invalidTexels = ts.invalid;
     report.conservativeTexels = ts.conservative;
+    report.work.lightmapTexels = ts.valid();
     timer.done("texels");
 
     RadiosityOptions ro;
-    ro.cubeResolution = cubeResolution;
-    ro.autoEpsilon = options.quality == BakeQuality::Draft ? 1e-2 : options.quality == BakeQuality::High ? 1e-4 : 1e-3;
-    ro.jitter = options.quality == BakeQuality::High;
-    const LightmapCapturePreset preset = lightmapCapturePreset(options.quality);
-    ro.sampler = options.sampler.value_or(preset.sampler);
-    ro.hemisphereSamples = options.hemisphereSamples;
-    ro.interpolationPasses = options.interpolationPasses >= 0 ? options.interpolationPasses : preset.interpolationPasses;
-    ro.interpolationThreshold =
-        options.interpolationThreshold >= 0.0f ? options.interpolationThreshold : preset.interpolationThreshold;
-    ro.oneSidedInterpolation = options.oneSidedInterpolation;
-    ro.adaptiveRays = options.adaptiveRays;
-    if (options.adaptiveTolerance >= 0.0f) ro.adaptiveTolerance = options.adaptiveTolerance;
-    if (ro.adaptiveRays && ro.sampler != CaptureSampler::Hemisphere)
-      return makeError(name + ": --adaptive-rays needs the hemisphere sampler (--sampler hemisphere)");
-    {
-      const int rows = ro.hemisphereSamples > 0 ? std::max(1, int(std::lround(std::sqrt(ro.hemisphereSamples / 3.0))))
-                                                : cubeResolution;
-      report.sampler = ro.sampler == CaptureSampler::Hemisphere
-                           ? "hemisphere " + std::to_string(3 * rows * rows) + " rays"
-                           : std::string(ro.jitter ? "jittered " : "") + "cube " + std::to_string(cubeResolution);
-      if (ro.interpolationPasses > 0 && ro.interpolationThreshold > 0.0f)
-        report.sampler += ", interpolation " + std::to_string(ro.interpolationPasses) + " (threshold " +
-                          fmt(ro.interpolationThreshold) + (ro.oneSidedInterpolation ? ", one-sided" : "") + ")";
-      if (ro.adaptiveRays) report.sampler += ", adaptive rays (tolerance " + fmt(ro.adaptiveTolerance) + ")";
-    }
-    ro.bounces = options.bounces;
-    ro.threads = options.threads;
+    ro.cubeResolution = st.cubeResolution;
+    ro.autoEpsilon = st.autoEpsilon;
+    ro.maxPasses = st.maxPasses;
+    ro.jitter = st.jitter;
+    ro.sampler = st.sampler;
+    ro.hemisphereSamples = st.hemisphereSamples;
+    ro.interpolationPasses = st.interpolationPasses;
+    ro.interpolationThreshold = st.interpolationThreshold;
+    ro.oneSidedInterpolation = st.oneSidedInterpolation;
+    ro.adaptiveRays = st.adaptiveRays;
+    ro.adaptiveTolerance = st.adaptiveTolerance;
+    ro.emissivePass = plan.on(Effect::EmissivePass);
+    ro.forceEmissivePass = plan[Effect::EmissivePass].forced && plan.on(Effect::EmissivePass);
+    ro.directLight = plan.on(Effect::DirectLight);
+    ro.bouncesOn = plan.on(Effect::Bounces);
+    report.sampler = st.sampler == CaptureSampler::Hemisphere
+                         ? "hemisphere " + std::to_string(st.raysPerPoint) + " rays"
+                         : std::string(st.jitter ? "jittered " : "") + "cube " + std::to_string(st.cubeResolution);
+    if (st.interpolationPasses > 0 && st.interpolationThreshold > 0.0f)
+      report.sampler += ", interpolation " + std::to_string(st.interpolationPasses) + " (threshold " +
+                        fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") + ")";
+    if (st.adaptiveRays) report.sampler += ", adaptive rays (tolerance " + fmt(st.adaptiveTolerance) + ")";
+    ro.bounces = st.bounces;
+    ro.threads = st.threads;
     if (options.progress)
       ro.progress = [&](int pass, size_t done, size_t all) {
         options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
       };
-    lighting = bakeLightmap(scene, *atlas, texels, **capture, ro);
+    lighting = bakeLightmap(scene, atlas, texels, *capture, ro);
     for (const std::string& n : lighting.notes) report.notes.push_back(n);
     report.passes = lighting.passes;
     report.rays = lighting.rays;
+    report.work.lightSamples = lighting.lightSamples;
+    for (const PassReport& p : lighting.passes) (p.pass == 1 ? report.work.emissiveRays : report.work.bounceRays) += p.rays;
     timer.done("radiosity");
 
-    if (shadowMap) {
+    std::vector<std::vector<uint8_t>> shadowDf;
+    if (shadowMap && plan.on(Effect::StaticShadow)) {
       auto df = bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
-                                        capture->get(), dfo);
+                                        capture.get(), dfo);
       if (!df) return df.error();
       distanceField = std::move(*df);
       shadowDf = distanceField->pages;
       report.shadowEdgeTexels = distanceField->stats.edgeTexels;
-      describeStaticShadow(level.staticShadow, *shadowMap, dfo);
-      level.hasStaticShadow = true;
-      level.meta.bakedEffects |= format::kBakedStaticShadow;
+      report.work.distanceFieldTexels = distanceField->stats.texels;
+      format::StaticShadow record;
+      describeStaticShadow(record, *shadowMap, dfo);
+      out.dfRecord = record;
+      out.bakedEffects |= format::kBakedStaticShadow;
       setMeta("staticShadow", std::string("baked: distance field ") + std::to_string(dfo.gridSamples) + "x" +
                                   std::to_string(dfo.gridSamples) + " samples on a " + fmt(dfo.squareSize) +
                                   " m square per texel, tested against a " + std::to_string(shadowMap->size) +
                                   "² shadow map" + (dfo.mode == DistanceFieldOptions::Mode::Rays ? " (reference mode: rays)" : ""));
       timer.done("distance field");
     }
-    encoded = encodeLightmap(lighting, texels, shadowDf);
+    EncodedLightmap encoded = encodeLightmap(lighting, texels, shadowDf);
     report.maxLuma = encoded.maxLuma;
     report.clippedL0 = encoded.clippedL0;
     report.clippedL1 = encoded.clippedL1;
@@ -266,77 +289,216 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
       page.width = page.height = uint32_t(p.size);
       page.image0 = p.image0;
       page.image1 = p.image1;
-      level.lightmapPages.push_back(std::move(page));
+      out.pages.push_back(std::move(page));
     }
-    for (const AtlasEntry& e : atlas->entries) {
-      uint32_t li = levelInstanceOf[size_t(e.instance)];
-      if (li == format::kNone) continue;
-      format::Instance& inst = level.instances[li];
-      inst.lighting = format::InstanceLighting::Lightmapped;
-      inst.lightmapPage = uint32_t(e.page);
-      inst.lightmapScaleOffset = {e.scale.x, e.scale.y, e.offset.x, e.offset.y};
-    }
-    level.meta.bakedEffects |= format::kBakedLightmap;
-    level.meta.lumaMin = 0.0f;
-    level.meta.lumaMax = encoded.maxLuma;
-    level.meta.texelsPerMeter = ao.texelsPerMeter;
-    level.meta.bounceCount = lighting.passes.empty() ? 0u : uint32_t(lighting.passes.back().pass - 1);
+    out.lightmapped = true;
+    out.bakedEffects |= format::kBakedLightmap;
+    out.lumaMax = encoded.maxLuma;
+    out.texelsPerMeter = st.texelsPerMeter;
+    out.bounceCount = lighting.passes.empty() ? 0u : uint32_t(lighting.passes.back().pass - 1);
     setMeta("lighting", "baked: " + std::to_string(lighting.passes.size()) + " passes, cube " +
-                            std::to_string(cubeResolution) + ", " + std::to_string(report.validTexels) +
+                            std::to_string(st.cubeResolution) + ", " + std::to_string(report.validTexels) +
                             " valid texels, luma range " + fmt(encoded.maxLuma));
     std::string skipped;
     for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
     if (!skipped.empty()) setMeta("lightingNotes", skipped);
     timer.done("encode");
+    if (!options.dumpDir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(options.dumpDir, ec);
+      if (ec) return makeError(options.dumpDir + ": cannot create: " + ec.message());
+      if (auto s = dump(options.dumpDir, lighting, texels, encoded); !s) return s.error();
+    }
   }
 
   // The irradiance volume, captured with the final lighting (sky and emitters alone when
-  // nothing was lightmapped), with a binary sun visibility per probe.
-  ProbeBakeOptions po;
-  po.cubeResolution = cubeResolution;
-  po.jitter = options.quality == BakeQuality::High;
-  po.threads = options.threads;
-  if (options.progress)
-    po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
-  SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
-  if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
-  auto probes = bakeProbes(scene, **capture, finalRadiance(scene, *atlas, lighting), sunVisible, po);
-  if (!probes) return makeError(name + ": " + probes.message());
-  for (const std::string& n : probes->notes) report.notes.push_back(n);
-  for (const std::string& w : probes->warnings) report.warnings.push_back(name + ": " + w);
-  report.probes = probes->probes;
-  report.invalidProbes = probes->invalidProbes;
-  report.rays += probes->rays;
-  ProbeEncodeStats probeStats;
-  level.probeGrids = makeProbeGrids(*probes, &probeStats);
-  if (!probeStats.warning().empty()) report.warnings.push_back(name + ": " + probeStats.warning());
-  if (!level.probeGrids.empty()) {
-    level.meta.bakedEffects |= format::kBakedProbes;
-    setMeta("probes", "baked: " + std::to_string(probes->probes) + " probes in " +
-                          std::to_string(level.probeGrids.size()) + " grid(s), " +
-                          std::to_string(probes->invalidProbes) + " invalid, static shadow from the sun's shadow map");
+  // nothing was lightmapped), with a sun visibility per probe.
+  std::optional<ProbeBake> probeBake;
+  if (probes) {
+    ProbeBakeOptions po;
+    po.cubeResolution = st.cubeResolution;
+    po.jitter = st.jitter;
+    po.threads = st.threads;
+    po.placement.defaultSpacing = st.probeSpacing;
+    po.placement.everythingProbeLit = options.effect(Effect::Lightmap) == EffectMode::Off;
+    po.placement.wholeSceneVolume = plan[Effect::Probes].forced;
+    if (options.progress)
+      po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
+    SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
+    if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
+    auto pb = bakeProbes(scene, *capture, finalRadiance(scene, atlas, lighting), sunVisible, po);
+    if (!pb) return makeError(name + ": " + pb.message());
+    for (const std::string& n : pb->notes) report.notes.push_back(n);
+    for (const std::string& w : pb->warnings) report.warnings.push_back(name + ": " + w);
+    report.probes = pb->probes;
+    report.invalidProbes = pb->invalidProbes;
+    report.rays += pb->rays;
+    report.work.probes = pb->probes;
+    report.work.probeRays = pb->rays;
+    ProbeEncodeStats probeStats;
+    out.probeGrids = makeProbeGrids(*pb, &probeStats);
+    if (!probeStats.warning().empty()) report.warnings.push_back(name + ": " + probeStats.warning());
+    if (!out.probeGrids.empty()) {
+      out.bakedEffects |= format::kBakedProbes;
+      setMeta("probes", "baked: " + std::to_string(pb->probes) + " probes in " + std::to_string(out.probeGrids.size()) +
+                            " grid(s), " + std::to_string(pb->invalidProbes) + " invalid, static shadow " +
+                            (shadowMap ? "from the sun's shadow map" : sun ? "by a ray to the sun" : ": no sun"));
+    } else {
+      setMeta("probes", "not baked: no probe volume");
+    }
+    probeBake = std::move(*pb);
+    timer.done("probes");
   } else {
-    setMeta("probes", "not baked: no probe volume given and no dynamic or probe-lit static content");
+    report.notes.push_back("probes: skipped, " + plan[Effect::Probes].reason);
+    setMeta("probes", "not baked: " + plan[Effect::Probes].reason);
   }
-  timer.done("probes");
-  if (scene.sun() && !distanceField)
-    setMeta("staticShadow", "not baked for the lightmap (nothing is lightmapped); the probes carry the sun's shadow");
+  if (!out.dfRecord && sun)
+    setMeta("staticShadow", "not baked: " + plan[Effect::StaticShadow].reason);
 
   if (!options.dumpDir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.dumpDir, ec);
     if (ec) return makeError(options.dumpDir + ": cannot create: " + ec.message());
-    if (lightmapped)
-      if (auto st = dump(options.dumpDir, lighting, texels, encoded); !st) return st.error();
-    if (auto st = writeProbesCsv(options.dumpDir + "/probes.csv", *probes); !st) return st.error();
+    if (probeBake)
+      if (auto s = writeProbesCsv(options.dumpDir + "/probes.csv", *probeBake); !s) return s.error();
     if (distanceField)
-      if (auto st = writeShadowDfPngs(options.dumpDir, *distanceField); !st) return st.error();
+      if (auto s = writeShadowDfPngs(options.dumpDir, *distanceField); !s) return s.error();
     if (shadowMap)
-      if (auto st = writeShadowMapPng(options.dumpDir + "/shadowmap.png", *shadowMap); !st) return st.error();
+      if (auto s = writeShadowMapPng(options.dumpDir + "/shadowmap.png", *shadowMap); !s) return s.error();
     timer.done("dump");
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (detail) {
+    detail->atlas = atlas;
+    detail->texels = std::move(texels);
+    detail->lighting = std::move(lighting);
+    detail->distanceField = std::move(distanceField);
+    detail->probeGrids = out.probeGrids;
+  }
+  return out;
+}
+
+pack::PackOptions packOptionsFor(const BakeOptions& options, const BakePlan& plan, format::Target target) {
+  pack::PackOptions po = options.pack;
+  po.target = target;
+  po.threads = options.threads;
+  po.environment = plan.on(Effect::Environment);
+  po.skin = plan.on(Effect::Skin);
+  return po;
+}
+
+// Packs `target` and adds the baked lighting: the level bakeLevel() returns.
+Result<format::Level> assemble(const Scene& scene, const BakeOptions& options, const BakePlan& plan,
+                               format::Target target, const BakedLighting& lit, BakeReport& report) {
+  StageTimer timer(report);
+  std::vector<uint32_t> levelInstanceOf;
+  auto packed = pack::packScene(scene, packOptionsFor(options, plan, target), &levelInstanceOf);
+  if (!packed) return packed.error();
+  format::Level level = std::move(*packed);
+  timer.done("pack");
+  report.work.skinRecords = level.skins.size();
+  if (level.hasEnvironment) report.work.environmentTexels = level.environment.rgba.size() / 4;
+  for (const AtlasEntry& e : lit.atlas.entries) {
+    uint32_t li = levelInstanceOf[size_t(e.instance)];
+    if (li == format::kNone) continue;
+    format::Instance& inst = level.instances[li];
+    inst.lighting = format::InstanceLighting::Lightmapped;
+    inst.lightmapPage = uint32_t(e.page);
+    inst.lightmapScaleOffset = {e.scale.x, e.scale.y, e.offset.x, e.offset.y};
+  }
+  if (!lit.lightmapped)
+    for (format::Instance& inst : level.instances)
+      if (inst.lighting == format::InstanceLighting::Lightmapped) inst.lighting = format::InstanceLighting::ProbeLitStatic;
+  level.lightmapPages = lit.pages;
+  if (lit.dfRecord) {
+    format::StaticShadow record = *lit.dfRecord;
+    record.sunColor = level.staticShadow.sunColor;
+    record.sunIntensity = level.staticShadow.sunIntensity;
+    record.dynamicShadowDistance = level.staticShadow.dynamicShadowDistance;
+    level.staticShadow = record;
+    level.hasStaticShadow = true;
+  }
+  level.probeGrids = lit.probeGrids;
+  level.meta.bakedEffects |= lit.bakedEffects;
+  if (plan.on(Effect::Skin) && !level.skins.empty()) level.meta.bakedEffects |= format::kBakedSkin;
+  if (lit.lightmapped) {
+    level.meta.lumaMin = 0.0f;
+    level.meta.lumaMax = lit.lumaMax;
+    level.meta.texelsPerMeter = lit.texelsPerMeter;
+    level.meta.bounceCount = lit.bounceCount;
+  }
+  for (const auto& [k, v] : lit.meta) setMeta(level.meta.entries, k, v);
+  setMeta(level.meta.entries, "plan", plan.json(0));
   return level;
+}
+
+void mergeReport(BakeReport& into, const BakeReport& lighting) {
+  std::vector<BakeStage> packStages = std::move(into.stages);
+  BakeWork packWork = into.work;
+  into = lighting;
+  into.stages.insert(into.stages.begin(), packStages.begin(), packStages.end());
+  into.work.skinRecords = packWork.skinRecords;
+  into.work.environmentTexels = packWork.environmentTexels;
+}
+
+}  // namespace
+
+Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report,
+                                BakeDetail* detail) {
+  BakeOptions one = options;
+  one.targets.clear();
+  std::vector<BakeReport> reports;
+  auto levels = bakeLevels(scene, one, {options.pack.target}, reports, detail);
+  if (!reports.empty()) report = std::move(reports.front());
+  if (!levels) return levels.error();
+  return std::move(levels->front());
+}
+
+Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
+                                              const std::vector<format::Target>& targets,
+                                              std::vector<BakeReport>& reports, BakeDetail* detail) {
+  const auto start = std::chrono::steady_clock::now();
+  reports.assign(targets.size(), BakeReport{});
+  if (targets.empty()) return makeError(sceneName(scene) + ": no target to bake for");
+  auto plan = planBake(scene, options);
+  if (!plan) return plan.error();
+  std::vector<BakedLighting> bakes;
+  std::vector<size_t> bakeOf(targets.size()), ownerOf;  // target -> bake, bake -> the target that made it
+  std::vector<format::Level> levels;
+  for (size_t t = 0; t < targets.size(); ++t) {
+    auto atlas = layoutAtlas(scene, *plan, targets[t]);
+    if (!atlas) return atlas.error();
+    size_t found = bakes.size();
+    for (size_t b = 0; b < bakes.size(); ++b)
+      if (sameAtlas(bakes[b].atlas, *atlas)) found = b;
+    if (found == bakes.size()) {
+      auto lit = bakeLighting(scene, *plan, options, std::move(*atlas), bakes.empty() ? detail : nullptr);
+      if (!lit) return lit.error();
+      bakes.push_back(std::move(*lit));
+      ownerOf.push_back(t);
+    } else {
+      reports[t].sharedLighting = true;
+    }
+    bakeOf[t] = found;
+  }
+  for (size_t t = 0; t < targets.size(); ++t) {
+    BakeReport& r = reports[t];
+    const bool shared = r.sharedLighting;
+    auto level = assemble(scene, options, *plan, targets[t], bakes[bakeOf[t]], r);
+    if (!level) return level.error();
+    mergeReport(r, bakes[bakeOf[t]].report);
+    r.plan = *plan;
+    r.sharedLighting = shared;
+    if (shared) {
+      r.notes.push_back(std::string("lighting: shared with the ") + format::targetName(targets[ownerOf[bakeOf[t]]]) +
+                        " bake (same atlas)");
+      r.work = BakeWork{};  // nothing was traced for this target
+      r.work.skinRecords = level->skins.size();
+      r.work.environmentTexels = level->hasEnvironment ? level->environment.rgba.size() / 4 : 0;
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    levels.push_back(std::move(*level));
+  }
+  return levels;
 }
 
 }  // namespace glim::cook

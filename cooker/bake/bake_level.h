@@ -12,35 +12,29 @@
 
 #include "cooker/import/scene.h"
 #include "cooker/pack/pack_scene.h"
+#include "cooker/plan/bake_plan.h"
 #include "cooker/radiosity/radiosity.h"
+#include "cooker/shadow/distance_field.h"
+#include "cooker/texels/texels.h"
+#include "cooker/atlas/atlas.h"
 #include "platform/result.h"
 #include "runtime/format/level.h"
 
 namespace glim::cook {
 
-enum class BakeQuality { Draft, Default, High };
-
-struct BakeOptions {
-  pack::PackOptions pack;
-  BakeQuality quality = BakeQuality::Default;
-  int cubeResolution = 0;      // 0 = from quality (16 / 32 / 64)
-  // Lightmap capture (docs/bake.md "Capture"); unset / negative = from quality.
-  std::optional<CaptureSampler> sampler;
-  int hemisphereSamples = 0;          // --samples: hemisphere rays per texel; 0 = 3·cube²
-  int interpolationPasses = -1;       // --interpolation K: capture every 2^K-th texel first
-  float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel
-  // Opt-in, off in every quality preset (docs/bake.md "Adaptive rays", "Interpolation"):
-  bool oneSidedInterpolation = false;  // --one-sided-interpolation: pairs of neighbours at chart edges and holes
-  bool adaptiveRays = false;           // --adaptive-rays: a quarter of the rays first, the rest where they disagree
-  float adaptiveTolerance = -1.0f;     // --adaptive-tolerance T in [0, 1]; negative = 0.01
-  int bounces = -1;            // -1 = auto
-  float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
-  int threads = 0;             // 0 = all cores
-  int shadowMapResolution = 0; // 0 = from quality (draft 4096, else 8192)
-  bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
-  std::string dumpDir;         // "" = no dump
-  // Called with a stage name and its progress in [0, 1]; may be empty.
-  std::function<void(const std::string& stage, double fraction)> progress;
+// Work counters per effect: what the bake did, so that a skipped effect provably did nothing.
+struct BakeWork {
+  uint64_t atlasInstances = 0;      // instances given a lightmap rectangle
+  uint64_t lightmapTexels = 0;      // valid lightmap texels
+  uint64_t emissiveRays = 0;        // pass 1's capture rays
+  uint64_t bounceRays = 0;          // the rays of every pass after the first
+  uint64_t lightSamples = 0;        // analytic lights: (point, light) pairs sampled with a shadow ray
+  uint64_t shadowMapTexels = 0;     // the sun's shadow map, texels rendered
+  uint64_t distanceFieldTexels = 0; // lightmap texels given a distance-field value
+  uint64_t probes = 0;              // probes captured
+  uint64_t probeRays = 0;
+  uint64_t skinRecords = 0;         // SKIN records packed
+  uint64_t environmentTexels = 0;   // prefiltered environment texels (all levels)
 };
 
 struct BakeStage {
@@ -64,16 +58,31 @@ struct BakeReport {
   std::vector<BakeStage> stages;
   std::vector<std::string> notes;     // what was skipped and why
   std::vector<std::string> warnings;
+  BakePlan plan;                      // what was decided, and why
+  BakeWork work;                      // what was done: zero for every effect the plan left out
+  bool sharedLighting = false;        // bakeLevels: this target reused another target's bake
 };
 
-// What each quality uses for the lightmap capture when BakeOptions leaves it unset.
-struct LightmapCapturePreset {
-  CaptureSampler sampler = CaptureSampler::Cube;
-  int interpolationPasses = 0;
-  float interpolationThreshold = 0.0f;
+// What the bake computed before encoding, for analysis (glimcook sweep's error metrics).
+struct BakeDetail {
+  AtlasLayout atlas;
+  TexelSet texels;
+  LightmapLighting lighting;   // float accumulated SH per texel, dilated
+  std::optional<ShadowDistanceField> distanceField;
+  std::vector<format::ProbeGrid> probeGrids;
 };
-LightmapCapturePreset lightmapCapturePreset(BakeQuality quality);
 
-Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report);
+// Plans (cooker/plan), bakes and packs one level for options.pack.target. `detail`, when
+// given, receives the unencoded lighting.
+Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, BakeReport& report,
+                                BakeDetail* detail = nullptr);
+
+// Bakes the lighting once and packs every target of `targets` from it: a target whose
+// lightmap page limit gives a different atlas gets a bake of its own (reports[i].notes says
+// so). Each level is byte for byte what bakeLevel() makes for that target alone.
+// `reports` gets one report per target.
+Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
+                                              const std::vector<format::Target>& targets,
+                                              std::vector<BakeReport>& reports, BakeDetail* detail = nullptr);
 
 }  // namespace glim::cook

@@ -14,7 +14,8 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"inspect", glim::cli::runInspect, "inspect SCENE.gltf|.glb [--json]   what the importer sees"},
-    {"bake", glim::cli::runBake, "bake SCENE -o LEVEL.glim [--target T] [--quality draft|default|high] [--cube-res N] [--bounces N|auto] [--texels-per-meter T] [--threads N] [--dump DIR] [--static-shadow map|rays] [--shadow-map-res N]"},
+    {"bake", glim::cli::runBake, "bake SCENE -o LEVEL.glim|OUTDIR [bake options]   plan, bake and pack (glimcook bake --help)"},
+    {"plan", glim::cli::runPlan, "plan SCENE [--json] [bake options]   what a bake would do, why, and what it would cost"},
     {"pack", glim::cli::runPack, "pack SCENE -o LEVEL.glim [--target ios|mac|pc]   geometry, materials, instances, cameras (no baked lighting)"},
     {"verify", glim::cli::runVerify, "verify LEVEL.glim [--json]   validate a cooked level, print its sections"},
 };

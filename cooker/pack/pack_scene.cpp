@@ -110,20 +110,21 @@ class ScenePacker {
       const std::string what = name_ + ": material " + str(i) + " '" + src.name + "'";
       Material m;
       m.name = src.name;
-      m.flags = (src.doubleSided ? kMatDoubleSided : 0u) | (src.skin ? kMatSkin : 0u);
+      const bool skin = src.skin && opts_.skin;
+      m.flags = (src.doubleSided ? kMatDoubleSided : 0u) | (skin ? kMatSkin : 0u);
       m.alphaMode = static_cast<AlphaMode>(static_cast<uint32_t>(src.alphaMode));
       m.alphaCutoff = src.alphaCutoff;
       m.baseColor = {src.baseColorFactor.r, src.baseColorFactor.g, src.baseColorFactor.b, src.baseColorFactor.a};
       m.emissive = {src.emissive.r, src.emissive.g, src.emissive.b};
       m.metallic = src.metallicFactor;
       m.roughness = src.roughnessFactor;
-      m.skinCurvatureScale = src.skin ? src.skin->curvatureScale : 1.0f;
+      m.skinCurvatureScale = skin ? src.skin->curvatureScale : 1.0f;
       m.slots[kSlotBaseColor] = binding(src.baseColorTexture, ColorSpace::Srgb, what + " baseColor");
       m.slots[kSlotMetallicRoughness] = binding(src.metallicRoughnessTexture, ColorSpace::Linear, what + " metallicRoughness");
       m.slots[kSlotNormal] = binding(src.normalTexture, ColorSpace::Linear, what + " normal");
       m.slots[kSlotOcclusion] = binding(src.occlusionTexture, ColorSpace::Linear, what + " occlusion");
       m.slots[kSlotEmissive] = binding(src.emissiveTexture, ColorSpace::Srgb, what + " emissive");
-      if (src.skin) level_.skins.push_back({static_cast<uint32_t>(i), src.skin->curvatureScale, 2.0f, 16.0f});
+      if (skin) level_.skins.push_back({static_cast<uint32_t>(i), src.skin->curvatureScale, 2.0f, 16.0f});
       level_.materials.push_back(std::move(m));
     }
     skinLut();
@@ -216,7 +217,7 @@ class ScenePacker {
   std::vector<float> skinCurvature(const cook::Primitive& p, const std::string& what) {
     if (p.material < 0 || static_cast<size_t>(p.material) >= scene_.materials.size()) return {};
     const auto& skin = scene_.materials[static_cast<size_t>(p.material)].skin;
-    if (!skin) return {};
+    if (!skin || !opts_.skin) return {};
 #if GLIM_PACK_HAS_SKIN
     auto c = cook::skin::computeSkinCurvature(p, *skin, what);
     if (c) return std::move(*c);
@@ -294,6 +295,10 @@ class ScenePacker {
   Status environment() {
     if (scene_.sky.type == cook::SkyType::None) {
       environmentReason_ = "not baked: the scene has no sky";
+      return {};
+    }
+    if (!opts_.environment) {
+      environmentReason_ = "not baked: left out by the bake plan";
       return {};
     }
     envmap::EnvironmentOptions eo;

@@ -26,6 +26,10 @@ struct PackOptions {
   uint32_t environmentSize = 0;
   uint32_t environmentSamples = 2048;  // GGX importance samples per texel of the rough levels
   int threads = 0;                     // 0: all cores; the output does not depend on it
+  // What the bake plan (cooker/plan) leaves out: the sky's ENVM section and the skin data
+  // (SKIN records, LUT, curvature attribute; skin materials then shade as plain ones).
+  bool environment = true;
+  bool skin = true;
 };
 
 // `levelInstanceOf`, when given, receives for every Scene::instances index the index of

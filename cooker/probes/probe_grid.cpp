@@ -40,11 +40,11 @@ size_t product(const glm::ivec3& c) { return size_t(c.x) * size_t(c.y) * size_t(
 
 }  // namespace
 
-Bounds probeLitBounds(const Scene& scene) {
+Bounds probeLitBounds(const Scene& scene, bool everythingProbeLit) {
   Bounds b;
   for (const Instance& inst : scene.instances) {
     if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
-    if (inst.lightmapped && !inst.dynamic) continue;
+    if (inst.lightmapped && !inst.dynamic && !everythingProbeLit) continue;
     for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives)
       for (const glm::vec3& v : p.positions) b.extend(glm::vec3(inst.transform * glm::vec4(v, 1.0f)));
   }
@@ -109,7 +109,12 @@ Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementO
     return out;
   }
 
-  const Bounds b = probeLitBounds(scene);
+  Bounds b = probeLitBounds(scene, options.everythingProbeLit);
+  std::string what = "default volume around probe-lit content";
+  if (b.empty && options.wholeSceneVolume) {
+    b = probeLitBounds(scene, true);
+    what = "default volume around the whole scene (forced on)";
+  }
   if (b.empty) {
     out.notes.push_back("probes: skipped, no probe volume given and no dynamic or probe-lit static content");
     return out;
@@ -117,7 +122,7 @@ Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementO
   if (!finite(b.min) || !finite(b.max))
     return makeError(name + ": probe-lit content has non-finite vertex positions; cannot place probes");
   const glm::vec3 margin(options.defaultSpacing * 0.5f);
-  add(b.min - margin, b.max + margin, options.defaultSpacing, "default volume around probe-lit content");
+  add(b.min - margin, b.max + margin, options.defaultSpacing, what);
   return out;
 }
 

@@ -35,6 +35,10 @@ constexpr int kMaxProbesPerAxis = 65536;
 struct ProbePlacementOptions {
   float defaultSpacing = 2.0f;               // metres, for the default box (scene boxes carry their own)
   size_t maxProbesPerGrid = 64 * 64 * 64;    // beyond it the spacing widens (warned)
+  // The bake plan's forced cases: every static instance counts as probe-lit (the lightmap is
+  // left out), and with nothing probe-lit the default volume spans the whole scene.
+  bool everythingProbeLit = false;
+  bool wholeSceneVolume = false;
 };
 
 struct ProbePlacement {
@@ -44,7 +48,7 @@ struct ProbePlacement {
 };
 
 // World bounds of the static instances without a lightmap and of the dynamic instances.
-Bounds probeLitBounds(const Scene& scene);
+Bounds probeLitBounds(const Scene& scene, bool everythingProbeLit = false);
 
 // The lattice over [min, max]: floor(extent/spacing) + 1 probes per axis, centred in
 // the box; spacing widened (uniformly) until the count is at most maxProbes and no

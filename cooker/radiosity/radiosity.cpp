@@ -470,14 +470,19 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   co.adaptiveRays = options.adaptiveRays;
   co.adaptiveTolerance = options.adaptiveTolerance;
 
-  bool hasLocal = false, hasSun = scene.sun() != nullptr;
-  for (const PunctualLight& l : scene.lights) hasLocal |= l.type != PunctualType::Directional;
-  const bool emissiveGeometry = hasEmissiveStaticGeometry(scene);
-  const bool emitters = scene.sky.type != SkyType::None || !scene.shapeLights.empty() || emissiveGeometry || hasLocal;
+  // The plan (cooker/plan) may leave the emitters or the analytic lights out.
+  bool hasLocal = false, hasSun = options.directLight && scene.sun() != nullptr;
+  for (const PunctualLight& l : scene.lights) hasLocal |= options.directLight && l.type != PunctualType::Directional;
+  const bool emissiveGeometry = options.emissivePass && hasEmissiveStaticGeometry(scene);
+  const bool emissive = options.emissivePass && (scene.sky.type != SkyType::None || !scene.shapeLights.empty() ||
+                                                 emissiveGeometry || options.forceEmissivePass);
+  const bool emitters = emissive || hasLocal;
 
   std::vector<std::vector<LightSample>> sunSamples, localSamples;
   if (hasSun) sunSamples = sampleLights(scene, capture, pts.points, true, false, offset, options.threads);
   if (hasLocal) localSamples = sampleLights(scene, capture, pts.points, false, true, offset, options.threads);
+  for (const auto& v : sunSamples) out.lightSamples += v.size();
+  for (const auto& v : localSamples) out.lightSamples += v.size();
 
   std::vector<math::Sh1Rgb> accumulated;
   assignPageBuffer(accumulated, pts.points.size(), math::Sh1Rgb{});
@@ -496,8 +501,15 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
                                     ? RadianceField{}
                                     : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
     HitShader shader(scene, atlas, pts, field, seesEmitters);
-    AdaptiveResult r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
-                                       options.interpolationThreshold, options.oneSidedInterpolation);
+    AdaptiveResult r;
+    if (pass == 1 && !emissive) {
+      // Only the point/spot lights' analytic term: nothing to capture.
+      r.sh.assign(pts.points.size(), math::Sh1Rgb{});
+      r.capturedPoint.assign(pts.points.size(), 0);
+    } else {
+      r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
+                          options.interpolationThreshold, options.oneSidedInterpolation);
+    }
     if (pass == 1 && hasLocal)
       for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);
     PassReport rep;
@@ -534,14 +546,16 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     for (size_t i = 0; i < pts.points.size(); ++i) lo[i] = pts.materials[i].emission;
     runPass(1, lo, true);
   } else {
-    out.notes.push_back("pass 1: skipped, the scene has no sky, emissive surface, shape light or point/spot light");
+    out.notes.push_back(options.emissivePass
+                            ? "pass 1: skipped, the scene has no sky, emissive surface, shape light or point/spot light"
+                            : "pass 1: skipped, the plan leaves the emitters out");
   }
 
   // Pass 2: the analytic lights (with visibility) and pass 1, reflected.
   if (!hasSun && !emitters) {
     out.notes.push_back("pass 2+: skipped, no light in the scene: the lightmap is black");
   } else {
-    int maxBounces = options.bounces >= 0 ? options.bounces : options.maxPasses - 1;
+    int maxBounces = !options.bouncesOn ? 0 : options.bounces >= 0 ? options.bounces : options.maxPasses - 1;
     for (int bounce = 1; bounce <= maxBounces; ++bounce) {
       for (size_t i = 0; i < pts.points.size(); ++i) {
         glm::vec3 source = prevE[i];
@@ -552,7 +566,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       const PassReport& last = out.passes.back();
       if (options.bounces < 0 && bounce >= 1 && (last.energy <= 0.0 || last.relativeGain < options.autoEpsilon)) break;
     }
-    if (options.bounces < 0 && out.passes.back().relativeGain >= options.autoEpsilon)
+    if (options.bounces < 0 && options.bouncesOn && !out.passes.empty() && out.passes.back().relativeGain >= options.autoEpsilon)
       out.notes.push_back("bounces auto: stopped at the " + std::to_string(options.maxPasses) + "-pass ceiling");
   }
 

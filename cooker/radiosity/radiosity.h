@@ -49,6 +49,12 @@ struct RadiosityOptions {
   // Adaptive ray count per texel (CaptureOptions::adaptiveRays; Hemisphere sampler only).
   bool adaptiveRays = false;
   float adaptiveTolerance = 0.01f;
+  // The bake plan's decisions (cooker/plan): pass 1's emitters (sky, emissive surfaces, light
+  // shapes; forced = captured even with none), the analytic lights, and the passes after pass 1.
+  bool emissivePass = true;
+  bool forceEmissivePass = false;
+  bool directLight = true;
+  bool bouncesOn = true;
   uint32_t seed = 1;
   int threads = 0;
   float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)
@@ -84,6 +90,7 @@ struct LightmapLighting {
   std::vector<PassReport> passes;
   std::vector<std::string> notes;  // what was skipped and why
   uint64_t rays = 0;
+  uint64_t lightSamples = 0;       // (point, analytic light) pairs sampled, each with a shadow ray
   std::shared_ptr<const FinalLighting> final;
 };
 

@@ -1,0 +1,72 @@
+// What a user asks of a bake, as given (glimcook's options or a program's fields):
+// unset values (0, -1, nullopt) mean "the quality preset's value". planBake()
+// (bake_plan.h) resolves them against the one preset table and decides each effect;
+// option_table.h parses, validates and documents every field from one table.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cooker/capture/radiance_capture.h"
+#include "cooker/pack/pack_scene.h"
+
+namespace glim::cook {
+
+enum class BakeQuality : uint8_t { Draft, Default, High };
+
+// The effects a bake can simulate or leave out (docs/bake.md "The plan").
+enum class Effect : uint8_t {
+  EmissivePass,   // pass 1: what emits (sky, emissive materials, light shapes, point/spot lights)
+  DirectLight,    // the analytic lights' light into the bounces (the sun's bounce, point/spot direct)
+  Bounces,        // passes after the first
+  Metals,         // how metallic surfaces reflect in the bake
+  Lightmap,       // atlas, texels, radiosity and encoding for lightmapped instances
+  StaticShadow,   // the sun's shadow map and the lightmap's distance field
+  Probes,         // the irradiance volume
+  Skin,           // skin materials' SKIN records, LUT and curvature attribute
+  Environment,    // the sky prefiltered for the backdrop and image-based specular
+  DynamicShadow,  // the runtime's dynamic shadow-map permutations
+};
+constexpr size_t kEffectCount = 10;
+const char* effectName(Effect e);                       // "emissive-pass", ...
+std::optional<Effect> parseEffect(const std::string& name);
+
+// auto = the plan decides from the scene; on/off = forced by the user.
+enum class EffectMode : uint8_t { Auto, On, Off };
+
+struct BakeOptions {
+  pack::PackOptions pack;     // pack.target: the (first) target
+  std::vector<format::Target> targets;  // --target ios,mac,pc: every target to pack (empty = pack.target)
+  BakeQuality quality = BakeQuality::Default;
+  int cubeResolution = 0;      // 0 = from quality
+  // Lightmap capture (docs/bake.md "Capture"); unset / negative = from quality.
+  std::optional<CaptureSampler> sampler;
+  int hemisphereSamples = 0;          // --samples: hemisphere rays per texel; 0 = 3·cube²
+  int interpolationPasses = -1;       // --interpolation K: capture every 2^K-th texel first
+  float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel
+  // Opt-in, off in every quality preset (docs/bake.md "Adaptive rays", "Interpolation"):
+  bool oneSidedInterpolation = false;  // --one-sided-interpolation
+  bool adaptiveRays = false;           // --adaptive-rays
+  float adaptiveTolerance = -1.0f;     // --adaptive-tolerance T in [0, 1]; negative = 0.01
+  int bounces = -1;            // -1 = auto
+  double autoEpsilon = 0.0;    // --bounce-epsilon; 0 = from quality
+  float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
+  int threads = 0;             // 0 = all cores
+  int shadowMapResolution = 0; // 0 = from quality
+  bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
+  float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m
+  std::array<EffectMode, kEffectCount> effects{};  // --effect NAME=on|off
+  std::string dumpDir;         // "" = no dump
+  // Called with a stage name and its progress in [0, 1]; may be empty.
+  std::function<void(const std::string& stage, double fraction)> progress;
+
+  EffectMode effect(Effect e) const { return effects[size_t(e)]; }
+};
+
+const char* qualityName(BakeQuality q);
+
+}  // namespace glim::cook

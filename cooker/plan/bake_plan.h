@@ -1,0 +1,95 @@
+// The bake plan: the one place where quality presets are resolved, options are
+// validated and each effect is decided with a reason (docs/bake.md "The plan").
+// The bake (cooker/bake) and the packer only carry it out; the level's META
+// stores it (key "plan") and `glimcook verify` prints it; `glimcook plan` prints
+// it before anything is baked, with a cost estimate (cooker/bake/estimate.h).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cooker/import/scene.h"
+#include "cooker/plan/bake_options.h"
+#include "platform/result.h"
+
+namespace glim::cook {
+
+// One row of the preset table (docs/bake.md "Quality presets").
+struct QualityPreset {
+  BakeQuality quality;
+  int cubeResolution;          // probes' cube and the hemisphere's rows (3N² rays per texel)
+  CaptureSampler sampler;
+  int interpolationPasses;
+  float interpolationThreshold;
+  double autoEpsilon;          // --bounces auto: stop when a pass adds less than this share
+  bool jitter;                 // cube sampler and probes: jittered cube texels
+  int shadowMapResolution;     // the sun's whole-level shadow map
+};
+const QualityPreset& qualityPreset(BakeQuality q);
+
+// Every bake setting with the presets applied: what the stages run with.
+struct BakeSettings {
+  BakeQuality quality = BakeQuality::Default;
+  int cubeResolution = 32;
+  CaptureSampler sampler = CaptureSampler::Hemisphere;
+  int hemisphereSamples = 0;   // 0 = 3·cubeResolution²
+  int raysPerPoint = 0;        // what one lightmap capture traces at most (hemisphere: 3R²; cube: 3N²)
+  int interpolationPasses = 0;
+  float interpolationThreshold = 0.0f;
+  bool oneSidedInterpolation = false;
+  bool adaptiveRays = false;
+  float adaptiveTolerance = 0.01f;
+  int bounces = -1;            // -1 = auto
+  double autoEpsilon = 1e-3;
+  int maxPasses = 100;
+  bool jitter = false;
+  float texelsPerMeter = 4.0f;
+  int shadowMapResolution = 8192;
+  bool staticShadowRays = false;
+  float probeSpacing = 2.0f;
+  int threads = 0;
+};
+
+struct EffectDecision {
+  Effect effect = Effect::EmissivePass;
+  bool on = false;
+  bool forced = false;    // the user's --effect decided, not the scene
+  std::string reason;     // one sentence: what in the scene calls for it, or why it is left out
+};
+
+// Lightmap or probes, per scene instance.
+struct InstancePlan {
+  std::string name;
+  bool lightmapped = false;
+  std::string reason;
+};
+
+struct BakePlan {
+  BakeSettings settings;
+  std::array<EffectDecision, kEffectCount> effects;
+  std::vector<InstancePlan> instances;  // one per Scene::instances entry
+  // Scene facts the decisions used.
+  float meanAlbedo = 0.0f;      // area-weighted luma of the lightmapped surfaces' base colour
+  size_t emissiveMaterials = 0, metallicMaterials = 0, skinMaterials = 0;
+  size_t dynamicInstances = 0, lightmappedInstances = 0, probeLitInstances = 0;
+
+  const EffectDecision& operator[](Effect e) const { return effects[size_t(e)]; }
+  EffectDecision& operator[](Effect e) { return effects[size_t(e)]; }
+  bool on(Effect e) const { return effects[size_t(e)].on; }
+
+  // The decisions and settings as JSON: same plan -> same bytes (no times, no paths).
+  std::string json(int indent = 2) const;
+  // One line per effect, "name: on|off (forced): reason".
+  std::vector<std::string> lines() const;
+};
+
+// Validates `options` (option_table.h's ranges; an error names the option and the
+// allowed range) and decides every effect for `scene`. A forced effect the scene cannot
+// have (a static shadow without a directional light) is an error naming the effect.
+Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options);
+
+// The resolved settings alone (no scene): what `--help` prints as each preset's defaults.
+BakeSettings resolveSettings(const BakeOptions& options, const Scene* scene = nullptr);
+
+}  // namespace glim::cook

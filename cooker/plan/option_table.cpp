@@ -1,0 +1,395 @@
+#include "cooker/plan/option_table.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "cooker/pack/target_profile.h"
+
+namespace glim::cook {
+
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+bool parseLong(const std::string& s, long& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  long v = std::strtol(s.c_str(), &end, 10);
+  if (end == s.c_str() || *end != '\0' || errno != 0) return false;
+  out = v;
+  return true;
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+// The spec's range checks; the error is the allowed values.
+Status checkInt(const BakeOptionSpec& s, const std::string& v, int& out) {
+  long x = 0;
+  if (!parseLong(v, x) || double(x) < s.min || double(x) > s.max) return makeError(allowedValues(s));
+  out = int(x);
+  return {};
+}
+
+Status checkNumber(const BakeOptionSpec& s, const std::string& v, double& out) {
+  double x = 0.0;
+  if (!parseDouble(v, x) || x < s.min || (s.minExclusive && x <= s.min) || x > s.max) return makeError(allowedValues(s));
+  out = x;
+  return {};
+}
+
+std::string intGiven(int v, int unset) { return v == unset ? "" : std::to_string(v); }
+std::string numGiven(double v, double unset) { return v == unset ? "" : num(v); }
+
+const char* samplerName(CaptureSampler s) { return s == CaptureSampler::Cube ? "cube" : "hemisphere"; }
+
+const char* modeName(EffectMode m) { return m == EffectMode::On ? "on" : m == EffectMode::Off ? "off" : "auto"; }
+
+std::vector<BakeOptionSpec> makeTable() {
+  using O = BakeOptions;
+  using S = BakeSettings;
+  std::vector<BakeOptionSpec> t;
+  t.push_back({"target", OptionType::Text, "ios|mac|pc[,...]", 0, 0, false, "ios|mac|pc",
+               "Targets to pack. Several, comma-separated, bake the lighting once and pack each target from it "
+               "(targets whose lightmap page limit gives another atlas are baked on their own); -o is then a "
+               "directory that receives SCENE-TARGET.glim per target.",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 std::vector<format::Target> ts;
+                 size_t start = 0;
+                 while (start <= v.size()) {
+                   size_t comma = v.find(',', start);
+                   std::string one = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                   auto target = pack::parseTarget(one);
+                   if (!target) return makeError("ios, mac or pc, or a comma-separated list of them");
+                   for (format::Target x : ts)
+                     if (x == *target) return makeError("ios, mac or pc, each at most once");
+                   ts.push_back(*target);
+                   if (comma == std::string::npos) break;
+                   start = comma + 1;
+                 }
+                 o.targets = ts;
+                 o.pack.target = ts.front();
+                 return {};
+               },
+               [](const O& o) -> std::string {
+                 std::string s;
+                 for (format::Target x : o.targets) s += (s.empty() ? "" : ",") + std::string(format::targetName(x));
+                 return s;
+               },
+               nullptr});
+  t.push_back({"quality", OptionType::Choice, "draft|default|high", 0, 0, false, "draft|default|high",
+               "The preset every unset option below takes its value from (docs/bake.md \"Quality presets\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "draft") o.quality = BakeQuality::Draft;
+                 else if (v == "default") o.quality = BakeQuality::Default;
+                 else if (v == "high") o.quality = BakeQuality::High;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return qualityName(o.quality); },
+               [](const S& s) -> std::string { return qualityName(s.quality); }});
+  t.push_back({"cube-res", OptionType::Int, "N", 1, 512, false, "",
+               "Capture resolution: texels per cube face edge of the probes' captures, and the hemisphere "
+               "sampler's rows (3N^2 rays per lightmap texel).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.cubeResolution); },
+               [](const O& o) { return intGiven(o.cubeResolution, 0); },
+               [](const S& s) { return std::to_string(s.cubeResolution); }});
+  t.push_back({"sampler", OptionType::Choice, "cube|hemisphere", 0, 0, false, "cube|hemisphere",
+               "How a lightmap texel's rays are chosen: one per cube-map texel above the surface, or the "
+               "stratified, importance-sampled hemisphere (docs/bake.md \"Capture\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "cube") o.sampler = CaptureSampler::Cube;
+                 else if (v == "hemisphere") o.sampler = CaptureSampler::Hemisphere;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.sampler ? samplerName(*o.sampler) : ""; },
+               [](const S& s) -> std::string { return samplerName(s.sampler); }});
+  t.push_back({"samples", OptionType::Int, "N", 1, 1 << 20, false, "",
+               "Hemisphere rays per lightmap texel, rounded to 3R^2; unset: 3 x cube-res^2.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.hemisphereSamples); },
+               [](const O& o) { return intGiven(o.hemisphereSamples, 0); },
+               [](const S& s) { return std::to_string(s.raysPerPoint); }});
+  t.push_back({"interpolation", OptionType::Int, "K", 0, 8, false, "",
+               "Adaptive interpolation levels: capture every 2^K-th texel first, then interpolate the texels "
+               "between whose neighbours agree (0: capture every texel).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.interpolationPasses); },
+               [](const O& o) { return intGiven(o.interpolationPasses, -1); },
+               [](const S& s) { return std::to_string(s.interpolationPasses); }});
+  t.push_back({"interpolation-threshold", OptionType::Number, "T", 0, 10, false, "",
+               "How far (relative to their L0 luma) neighbours may disagree and still be interpolated between "
+               "(0: capture every texel).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 double x = 0;
+                 if (Status s = checkNumber(sp, v, x); !s) return s;
+                 o.interpolationThreshold = float(x);
+                 return {};
+               },
+               [](const O& o) { return numGiven(o.interpolationThreshold, -1.0f); },
+               [](const S& s) { return num(s.interpolationThreshold); }});
+  t.push_back({"one-sided-interpolation", OptionType::Flag, "", 0, 0, false, "",
+               "Also interpolate from pairs of neighbours at chart edges and holes (docs/bake.md \"Interpolation\").",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.oneSidedInterpolation = true; return {}; },
+               [](const O& o) -> std::string { return o.oneSidedInterpolation ? "on" : ""; },
+               [](const S& s) -> std::string { return s.oneSidedInterpolation ? "on" : "off"; }});
+  t.push_back({"adaptive-rays", OptionType::Flag, "", 0, 0, false, "",
+               "Trace a quarter of a texel's rays first and the rest only where they disagree (hemisphere "
+               "sampler only).",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.adaptiveRays = true; return {}; },
+               [](const O& o) -> std::string { return o.adaptiveRays ? "on" : ""; },
+               [](const S& s) -> std::string { return s.adaptiveRays ? "on" : "off"; }});
+  t.push_back({"adaptive-tolerance", OptionType::Number, "T", 0, 1, false, "",
+               "--adaptive-rays: the first batch is kept when every ray is within T of the brightest.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 double x = 0;
+                 if (Status s = checkNumber(sp, v, x); !s) return s;
+                 o.adaptiveTolerance = float(x);
+                 return {};
+               },
+               [](const O& o) { return numGiven(o.adaptiveTolerance, -1.0f); },
+               [](const S& s) { return num(s.adaptiveTolerance); }});
+  t.push_back({"bounces", OptionType::Int, "auto|N", 0, 1000, false, "auto",
+               "Passes after the first; auto stops when a pass adds less than --bounce-epsilon of the "
+               "accumulated energy (at most 100 passes).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "auto") { o.bounces = -1; return {}; }
+                 return checkInt(sp, v, o.bounces);
+               },
+               [](const O& o) { return o.bounces == -1 ? std::string() : std::to_string(o.bounces); },
+               [](const S& s) { return s.bounces < 0 ? std::string("auto") : std::to_string(s.bounces); }});
+  t.push_back({"bounce-epsilon", OptionType::Number, "E", 0, 0.5, true, "",
+               "--bounces auto: the share of the accumulated energy below which a pass ends the bake.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.autoEpsilon); },
+               [](const O& o) { return numGiven(o.autoEpsilon, 0.0); },
+               [](const S& s) { return num(s.autoEpsilon); }});
+  t.push_back({"texels-per-meter", OptionType::Number, "T", 0, 1e4, true, "",
+               "Lightmap density; unset: the scene's extras.glim.texelsPerMeter, else 4.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 double x = 0;
+                 if (Status s = checkNumber(sp, v, x); !s) return s;
+                 o.texelsPerMeter = float(x);
+                 return {};
+               },
+               [](const O& o) { return numGiven(o.texelsPerMeter, 0.0f); },
+               nullptr});
+  t.push_back({"shadow-map-res", OptionType::Int, "N", 16, 16384, false, "",
+               "Texels per side of the sun's whole-level shadow map that the distance field and the probes' "
+               "sun visibility are tested against.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.shadowMapResolution); },
+               [](const O& o) { return intGiven(o.shadowMapResolution, 0); },
+               [](const S& s) { return std::to_string(s.shadowMapResolution); }});
+  t.push_back({"static-shadow", OptionType::Choice, "map|rays", 0, 0, false, "map|rays",
+               "How the distance field's texels see the sun: through the shadow map, or by Embree rays (the "
+               "reference mode; slower).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "map") o.staticShadowRays = false;
+                 else if (v == "rays") o.staticShadowRays = true;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.staticShadowRays ? "rays" : ""; },
+               [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
+  t.push_back({"probe-spacing", OptionType::Number, "M", 0, 1000, true, "",
+               "Metres between probes of the default volume around probe-lit and dynamic content (volumes "
+               "given in extras.glim.probes keep their own).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 double x = 0;
+                 if (Status s = checkNumber(sp, v, x); !s) return s;
+                 o.probeSpacing = float(x);
+                 return {};
+               },
+               [](const O& o) { return numGiven(o.probeSpacing, 0.0f); },
+               [](const S& s) { return num(s.probeSpacing); }});
+  t.push_back({"effect", OptionType::List, "NAME=auto|on|off", 0, 0, false, "",
+               "Force an effect on or off whatever the scene calls for (repeatable). NAME: emissive-pass, "
+               "direct-light, bounces, lightmap, static-shadow, probes, skin, environment.",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 const size_t eq = v.find('=');
+                 const std::string name = v.substr(0, eq);
+                 const std::string mode = eq == std::string::npos ? "" : v.substr(eq + 1);
+                 auto e = parseEffect(name);
+                 if (!e || *e == Effect::Metals || *e == Effect::DynamicShadow)
+                   return makeError("NAME=auto|on|off with NAME one of emissive-pass, direct-light, bounces, lightmap, "
+                                    "static-shadow, probes, skin, environment (got '" + name + "')");
+                 if (mode == "auto") o.effects[size_t(*e)] = EffectMode::Auto;
+                 else if (mode == "on") o.effects[size_t(*e)] = EffectMode::On;
+                 else if (mode == "off") o.effects[size_t(*e)] = EffectMode::Off;
+                 else return makeError(name + "=auto, " + name + "=on or " + name + "=off (got '" + v + "')");
+                 return {};
+               },
+               [](const O& o) -> std::string {
+                 std::string s;
+                 for (size_t i = 0; i < kEffectCount; ++i)
+                   if (o.effects[i] != EffectMode::Auto)
+                     s += (s.empty() ? "" : ",") + std::string(effectName(Effect(i))) + "=" + modeName(o.effects[i]);
+                 return s;
+               },
+               nullptr});
+  t.push_back({"threads", OptionType::Int, "N", 1, 4096, false, "",
+               "Worker threads; unset: all cores. The output does not depend on it.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.threads); },
+               [](const O& o) { return intGiven(o.threads, 0); },
+               nullptr});
+  t.push_back({"dump", OptionType::Text, "DIR", 0, 0, false, "",
+               "Write the bake's intermediate images (EXR/PNG per lightmap page, probes.csv) into DIR "
+               "(docs/bake.md \"--dump DIR\").",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 if (v.empty()) return makeError("a directory");
+                 o.dumpDir = v;
+                 return {};
+               },
+               [](const O& o) { return o.dumpDir; },
+               nullptr});
+  return t;
+}
+
+// Word-wraps `text` to `width` columns with `indent` spaces before every line.
+std::string wrap(const std::string& text, size_t indent, size_t width) {
+  std::string out, line;
+  size_t i = 0;
+  auto flush = [&] {
+    out += std::string(indent, ' ') + line + "\n";
+    line.clear();
+  };
+  while (i < text.size()) {
+    size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    std::string word = text.substr(i, j - i);
+    if (!line.empty() && indent + line.size() + 1 + word.size() > width) flush();
+    line += (line.empty() ? "" : " ") + word;
+    i = j + 1;
+  }
+  if (!line.empty()) flush();
+  return out;
+}
+
+}  // namespace
+
+const std::vector<BakeOptionSpec>& bakeOptionTable() {
+  static const std::vector<BakeOptionSpec> table = makeTable();
+  return table;
+}
+
+const BakeOptionSpec* findBakeOption(std::string_view name) {
+  if (name.substr(0, 2) == "--") name.remove_prefix(2);
+  for (const BakeOptionSpec& s : bakeOptionTable())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string allowedValues(const BakeOptionSpec& s) {
+  auto choices = [&](std::string_view c) {
+    std::string out;
+    std::vector<std::string> words;
+    size_t i = 0;
+    while (i <= c.size()) {
+      size_t j = c.find('|', i);
+      if (j == std::string_view::npos) j = c.size();
+      words.emplace_back(c.substr(i, j - i));
+      i = j + 1;
+    }
+    for (size_t k = 0; k < words.size(); ++k)
+      out += (k == 0 ? "" : k + 1 == words.size() ? " or " : ", ") + words[k];
+    return out;
+  };
+  switch (s.type) {
+    case OptionType::Int:
+      return (s.choices.empty() ? "" : choices(s.choices) + " or ") + "an integer in [" + num(s.min) + ", " +
+             num(s.max) + "]";
+    case OptionType::Number:
+      return std::string("a number in ") + (s.minExclusive ? "(" : "[") + num(s.min) + ", " + num(s.max) + "]";
+    case OptionType::Choice: return choices(s.choices);
+    case OptionType::Flag: return "no value";
+    case OptionType::Text: return std::string(s.metavar);
+    case OptionType::List: return std::string(s.metavar);
+  }
+  return "";
+}
+
+Status applyBakeOption(BakeOptions& options, const BakeOptionSpec& spec, const std::string& value) {
+  Status st = spec.set(options, value, spec);
+  if (!st) return makeError("--" + std::string(spec.name) + " must be " + st.message() + ", got '" + value + "'");
+  return {};
+}
+
+Status validateBakeOptions(const BakeOptions& options) {
+  for (const BakeOptionSpec& spec : bakeOptionTable()) {
+    if (spec.type != OptionType::Int && spec.type != OptionType::Number) continue;
+    const std::string given = spec.given(options);
+    if (given.empty() || given == spec.choices) continue;
+    BakeOptions scratch;
+    if (Status s = applyBakeOption(scratch, spec, given); !s) return s;
+  }
+  if (options.adaptiveRays && options.sampler && *options.sampler != CaptureSampler::Hemisphere)
+    return makeError("--adaptive-rays needs the hemisphere sampler (--sampler hemisphere)");
+  return {};
+}
+
+std::string bakeOptionsHelp(int width) {
+  std::string out;
+  BakeSettings preset[3];
+  for (int q = 0; q < 3; ++q) {
+    BakeOptions o;
+    o.quality = BakeQuality(q);
+    preset[q] = resolveSettings(o);
+  }
+  for (const BakeOptionSpec& s : bakeOptionTable()) {
+    out += "  --" + std::string(s.name) + (s.metavar.empty() ? "" : " " + std::string(s.metavar)) + "\n";
+    std::string text(s.help);
+    if (s.resolved) {
+      const std::string d = s.resolved(preset[0]), m = s.resolved(preset[1]), h = s.resolved(preset[2]);
+      text += (d == m && m == h) ? " Default: " + d + "." : " Default: draft " + d + ", default " + m + ", high " + h + ".";
+    } else if (s.type == OptionType::Flag) {
+      text += " Default: off.";
+    }
+    if (s.type != OptionType::Flag && s.type != OptionType::Text) text += " Allowed: " + allowedValues(s) + ".";
+    out += wrap(text, 6, size_t(width));
+  }
+  return out;
+}
+
+Status parseBakeArgs(int argc, char** argv, int first, BakeOptions& options, std::vector<std::string>& rest,
+                     const std::vector<std::string>& ownWithValue, const std::vector<std::string>& ownFlags) {
+  auto member = [](const std::vector<std::string>& v, const std::string& a) {
+    for (const std::string& x : v)
+      if (x == a) return true;
+    return false;
+  };
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (member(ownWithValue, a)) {
+      if (i + 1 >= argc) return makeError(a + " needs a value");
+      rest.push_back(a);
+      rest.push_back(argv[++i]);
+      continue;
+    }
+    if (member(ownFlags, a) || a.size() < 2 || a[0] != '-' || a == "-") {
+      rest.push_back(a);
+      continue;
+    }
+    const BakeOptionSpec* spec = a.size() > 2 && a[1] == '-' ? findBakeOption(a) : nullptr;
+    if (!spec) return makeError("unknown option " + a);
+    std::string value;
+    if (spec->type != OptionType::Flag) {
+      if (i + 1 >= argc) return makeError(a + " needs a value: " + allowedValues(*spec));
+      value = argv[++i];
+    }
+    if (Status s = applyBakeOption(options, *spec, value); !s) return s;
+  }
+  return {};
+}
+
+}  // namespace glim::cook
