@@ -50,6 +50,7 @@ find_package(embree 3 CONFIG REQUIRED)            # libembree-dev
 find_package(Eigen3 CONFIG REQUIRED)              # libeigen3-dev
 find_package(GTest CONFIG REQUIRED)               # libgtest-dev
 find_package(benchmark CONFIG REQUIRED)           # libbenchmark-dev
+find_package(LibXml2 REQUIRED)                    # libxml2-dev (tests read the sweep SVG back)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)        # libegl-dev
 pkg_check_modules(GLESV2 REQUIRED IMPORTED_TARGET glesv2)  # libgles-dev (headers)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # libosmesa6-dev

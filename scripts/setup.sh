@@ -14,6 +14,7 @@ packages=(
   libegl-dev libgles-dev libgl-dev libosmesa6-dev # headless GL contexts
   libegl-mesa0 libgl1-mesa-dri      # Mesa's llvmpipe driver behind EGL
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
+  libxml2-dev                       # tests parse the sweep report's SVG as XML
   libembree-dev                     # CPU ray tracing for the bake
   libeigen3-dev                     # least-squares fitting (skin)
   glslang-tools                     # validates every ESSL 1.00 / GLSL 330 shader
