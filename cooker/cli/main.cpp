@@ -15,6 +15,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"inspect", glim::cli::runInspect, "inspect SCENE.gltf|.glb [--json]   what the importer sees"},
     {"bake", glim::cli::runBake, "bake SCENE -o LEVEL.glim|OUTDIR [bake options]   plan, bake and pack (glimcook bake --help)"},
+    {"sweep", glim::cli::runSweep, "sweep SCENE --vary KNOB=V1,V2 --out DIR [bake options]   error against bake time, per setting"},
     {"plan", glim::cli::runPlan, "plan SCENE [--json] [bake options]   what a bake would do, why, and what it would cost"},
     {"pack", glim::cli::runPack, "pack SCENE -o LEVEL.glim [--target ios|mac|pc]   geometry, materials, instances, cameras (no baked lighting)"},
     {"verify", glim::cli::runVerify, "verify LEVEL.glim [--json]   validate a cooked level, print its sections"},

@@ -5,14 +5,18 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <libxml/parser.h>
+
 #include "../radiosity/bake_scenes.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/bake/estimate.h"
+#include "cooker/bake/sweep.h"
 #include "cooker/pack/encode_level.h"
 #include "cooker/plan/bake_plan.h"
 #include "cooker/plan/option_table.h"
@@ -399,6 +403,73 @@ TEST(PlanCli, JsonIsStableAndErrorsExitOne) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.glim"));
   EXPECT_EQ(run(bin + "/glimcook bake --help > " + dir + "/help.txt"), 0);
   EXPECT_NE(slurp(dir + "/help.txt").find("--interpolation-threshold T"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
+  Scene s = baseScene();
+  addSky(s);
+  addSun(s);
+  addDynamic(s, {2, 0, 2});
+  SweepOptions so;
+  so.base = fast();
+  so.base.bounces = -1;
+  so.knobs = {{"cube-res", {"2", "4", "8"}}};
+  so.outDir = testing::TempDir() + "/sweep_tiny";
+  std::filesystem::remove_all(so.outDir);
+  so.referenceCubeRes = 24;
+  so.sceneKey = "tiny-scene";
+  std::vector<std::string> progress;
+  so.progress = [&](const std::string& l) { progress.push_back(l); };
+  auto r = runSweep(s, so);
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_EQ(r->rows.size(), 4u);
+  EXPECT_TRUE(r->rows[0].reference);
+  EXPECT_FALSE(r->referenceReused);
+  EXPECT_EQ(progress.size(), 2u + 3u) << "a line for the reference bake and its result, one per setting";
+  const double e2 = sweepMetric(r->rows[1], "rmse"), e4 = sweepMetric(r->rows[2], "rmse"), e8 = sweepMetric(r->rows[3], "rmse");
+  EXPECT_GT(e2, e4);
+  EXPECT_GT(e4, e8);
+  EXPECT_GT(e8, 0.0);
+  for (size_t i = 1; i < 4; ++i) {
+    EXPECT_GT(r->rows[i].seconds, 0.0);
+    EXPECT_GE(sweepMetric(r->rows[i], "max"), sweepMetric(r->rows[i], "rmse"));
+    EXPECT_FALSE(std::isnan(sweepMetric(r->rows[i], "probe_rmse")));
+  }
+  ASSERT_TRUE(writeSweepOutputs(so.outDir, r->rows, "rmse", "tiny").ok());
+  const std::string csv = slurp(so.outDir + "/sweep.csv");
+  size_t lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 1u + 4u) << csv;
+  EXPECT_NE(csv.find("seconds"), std::string::npos);
+  EXPECT_NE(csv.find("rmse"), std::string::npos);
+  xmlDocPtr doc = xmlReadFile((so.outDir + "/sweep.svg").c_str(), nullptr, XML_PARSE_NONET);
+  ASSERT_NE(doc, nullptr) << "sweep.svg is not XML";
+  xmlFreeDoc(doc);
+  // Again: the reference comes from the cache.
+  auto again = runSweep(s, so);
+  ASSERT_TRUE(again.ok());
+  EXPECT_TRUE(again->referenceReused);
+  EXPECT_EQ(sweepMetric(again->rows[3], "rmse"), e8) << "same input, same bytes, same error";
+  // A corrupted cache is refused by name when given as the reference.
+  std::string bytes = slurp(so.outDir + "/reference.bin");
+  bytes[bytes.size() / 2] ^= 0x5a;
+  std::ofstream(so.outDir + "/bad.bin", std::ios::binary) << bytes;
+  so.referenceFile = so.outDir + "/bad.bin";
+  auto bad = runSweep(s, so);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("bad.bin"), std::string::npos) << bad.message();
+  // Knobs that are not options are refused before any bake.
+  so.referenceFile.clear();
+  so.knobs = {{"dump", {"x"}}};
+  EXPECT_FALSE(runSweep(s, so).ok());
+  so.knobs = {{"cube-res", {"0"}}};
+  auto range = runSweep(s, so);
+  ASSERT_FALSE(range.ok());
+  EXPECT_NE(range.message().find("[1, 512]"), std::string::npos) << range.message();
 }
 
 }  // namespace
