@@ -18,13 +18,13 @@ namespace glim::cook {
 namespace {
 
 // Share of a pass's valid texels that interpolation still captures: the coarse grid
-// (1/4^K) plus the refined ones. The refined share is the sample level's and the gazebo's
-// measured one at threshold 0.05 (docs/accuracy-vs-time.md: 30-45 % of the texels between
-// coarse ones are captured), taken at its upper end.
+// (1/4^K) plus the refined ones. The refined share is the sample level's measured one: at
+// draft (K = 2, threshold 0.05) its passes capture 45-68 % of the valid texels, 55 % on
+// average after pass 1 (docs/accuracy-vs-time.md "Estimate against the bake").
 double capturedShare(int levels, float threshold) {
   if (levels <= 0 || !(threshold > 0.0f)) return 1.0;
   const double coarse = std::pow(0.25, levels);
-  const double refined = threshold >= 0.05f ? 0.45 : 0.6;
+  const double refined = threshold >= 0.05f ? 0.55 : 0.7;
   return coarse + (1.0 - coarse) * refined;
 }
 

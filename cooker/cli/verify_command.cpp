@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cooker/cli/commands.h"
 #include "runtime/format/reader.h"
 
@@ -52,6 +54,21 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
+// The bake plan stored in META (cooker/plan/bake_plan.h BakePlan::json): one line per effect.
+void printPlan(const std::string& text) {
+  const nlohmann::ordered_json plan = nlohmann::ordered_json::parse(text, nullptr, false);
+  if (plan.is_discarded() || !plan.contains("effects") || !plan["effects"].is_object()) {
+    std::printf("meta plan: %s\n", text.c_str());  // not one this glimcook can read: as it is
+    return;
+  }
+  std::printf("plan:\n");
+  for (const auto& [name, e] : plan["effects"].items()) {
+    const bool on = e.value("on", false), forced = e.value("forced", false);
+    std::printf("  %s: %s%s - %s\n", name.c_str(), on ? "on" : "off", forced ? " (forced)" : "",
+                e.value("reason", std::string()).c_str());
+  }
+}
+
 void printText(const std::string& path, const format::Level& level, const format::LevelFileInfo& info, const Figures& f) {
   std::printf("%s: valid .glim %u.%u, target %s, %llu bytes, %zu sections\n", path.c_str(), info.major, info.minor,
               format::targetName(info.target), static_cast<unsigned long long>(info.fileSize), info.sections.size());
@@ -89,7 +106,10 @@ void printText(const std::string& path, const format::Level& level, const format
   } else {
     std::printf("environment: none\n");
   }
-  for (const auto& [k, v] : level.meta.entries) std::printf("meta %s: %s\n", k.c_str(), v.c_str());
+  for (const auto& [k, v] : level.meta.entries) {
+    if (k == "plan") printPlan(v);
+    else std::printf("meta %s: %s\n", k.c_str(), v.c_str());
+  }
 }
 
 void printJson(const std::string& path, const format::Level& level, const format::LevelFileInfo& info, const Figures& f) {
@@ -129,7 +149,13 @@ void printJson(const std::string& path, const format::Level& level, const format
     std::printf("%s\n    [%s, %s]", i ? "," : "", jsonString(level.meta.entries[i].first).c_str(),
                 jsonString(level.meta.entries[i].second).c_str());
   }
-  std::printf("\n  ]\n}\n");
+  std::printf("\n  ]");
+  for (const auto& [k, v] : level.meta.entries) {
+    if (k != "plan") continue;
+    const nlohmann::ordered_json plan = nlohmann::ordered_json::parse(v, nullptr, false);
+    if (!plan.is_discarded()) std::printf(",\n  \"plan\": %s", plan.dump().c_str());
+  }
+  std::printf("\n}\n");
 }
 
 }  // namespace

@@ -259,8 +259,7 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
     else if (what.empty())
       decide(Effect::EmissivePass, false, "nothing emits: no sky, emissive material or light shape");
     else
-      decide(Effect::EmissivePass, true, list + " emit" + (what.size() == 1 && !plan.emissiveMaterials ? "s" : "") +
-                                             ": pass 1 captures them");
+      decide(Effect::EmissivePass, true, "emitters: " + list + "; pass 1 captures them");
     if (Status s = force(Effect::EmissivePass, lightmap ? "" : "nothing is lightmapped",
                          "pass 1 is captured and sees no emitter");
         !s)
@@ -285,7 +284,13 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
     const bool light = plan.on(Effect::EmissivePass) || plan.on(Effect::DirectLight);
     const double a = plan.meanAlbedo;
     std::string estimate;
-    if (a > 0.0 && a < 1.0) {
+    if (a >= 1.0) {
+      estimate = "mean albedo " + num(std::round(a * 1000.0) / 1000.0) +
+                 ": a bounce loses light only where rays escape to the sky; " +
+                 (st.bounces < 0 ? "auto stops when a pass adds less than " + num(st.autoEpsilon) + " of the total (at most " +
+                                       std::to_string(st.maxPasses) + " passes)"
+                                 : count(size_t(st.bounces), "bounce", "bounces") + " asked");
+    } else if (a > 0.0) {
       // Each bounce carries at most a x closure of the previous; with closure 1 the k-th
       // bounce's share of the total is a^k (1 - a) / (1 - a^(k+1)).
       int k = 1;

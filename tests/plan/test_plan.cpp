@@ -401,6 +401,17 @@ TEST(PlanCli, JsonIsStableAndErrorsExitOne) {
   EXPECT_EQ(run(bin + "/glimcook bake " + scene + " -o " + dir + "/x.glim --frobnicate 2> " + dir + "/err2.txt"), 1);
   EXPECT_NE(slurp(dir + "/err2.txt").find("unknown option --frobnicate"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.glim"));
+  // Bake once for two targets; verify prints the plan stored in each level.
+  const std::string small = " --texels-per-meter 1 --cube-res 4 --bounces 1 --shadow-map-res 512";
+  ASSERT_EQ(run(bin + "/glimcook bake " + scene + small + " --target ios,pc -o " + dir + "/levels > " + dir + "/bake.txt 2>&1"), 0)
+      << slurp(dir + "/bake.txt");
+  EXPECT_NE(slurp(dir + "/bake.txt").find("lighting shared with an earlier target"), std::string::npos);
+  ASSERT_EQ(run(bin + "/glimcook verify " + dir + "/levels/courtyard-ios.glim > " + dir + "/verify.txt"), 0);
+  const std::string verify = slurp(dir + "/verify.txt");
+  EXPECT_NE(verify.find("plan:\n  emissive-pass: on - "), std::string::npos) << verify;
+  EXPECT_NE(verify.find("  dynamic-shadow: on - "), std::string::npos) << verify;
+  ASSERT_EQ(run(bin + "/glimcook verify --json " + dir + "/levels/courtyard-pc.glim > " + dir + "/verify.json"), 0);
+  EXPECT_NE(slurp(dir + "/verify.json").find("\"plan\": {\"version\":1,"), std::string::npos);
   EXPECT_EQ(run(bin + "/glimcook bake --help > " + dir + "/help.txt"), 0);
   EXPECT_NE(slurp(dir + "/help.txt").find("--interpolation-threshold T"), std::string::npos);
 }

@@ -11,6 +11,7 @@ glim_add_test(test_render
   image_compare_test.cpp
   tier_selection_test.cpp
   golden_test.cpp
-  shadow_quality_test.cpp)
+  shadow_quality_test.cpp
+  plan_permutations_test.cpp)
 target_link_libraries(test_render PRIVATE glim_render glim_bake glim_pack glim_report glim_format glim_quality glim_glm
   PkgConfig::OIIO)
