@@ -141,6 +141,28 @@ class CourtyardBuilder {
   std::map<std::string, int> meshNameUses_;
 };
 
+// A standing figure of boxes and a sphere, 1.72 m tall, its feet at `feet`, facing
+// its local +Z turned by `heading`; one arm hangs, the other is held out to the side
+// (a thin shape whose shadow shows how sharp a tier draws it). Dynamic: the root
+// carries the flag and the parts move with it.
+int figure(CourtyardBuilder& b, int parent, const std::string& name, glm::vec3 feet, float heading, int cloth,
+           int limbs) {
+  const int root = b.node(parent, name, feet);
+  b.at(root).rotation = yaw(heading);
+  b.at(root).dynamic = true;
+  const int leg = b.boxMesh("figure_leg", {0.16f, 0.84f, 0.2f}, kAllFaces, limbs, false);
+  b.node(root, name + "_leg_left", {-0.1f, 0.42f, 0.0f}, leg);
+  b.node(root, name + "_leg_right", {0.1f, 0.42f, 0.0f}, leg);
+  b.node(root, name + "_torso", {0.0f, 1.14f, 0.0f},
+         b.boxMesh("figure_torso", {0.44f, 0.6f, 0.24f}, kAllFaces, cloth, false));
+  b.node(root, name + "_arm_down", {-0.285f, 1.13f, 0.0f},
+         b.boxMesh("figure_arm", {0.11f, 0.62f, 0.13f}, kAllFaces, limbs, false));
+  b.node(root, name + "_arm_out", {0.53f, 1.38f, 0.0f},
+         b.boxMesh("figure_arm_out", {0.62f, 0.11f, 0.13f}, kAllFaces, limbs, false));
+  b.node(root, name + "_head", {0.0f, 1.59f, 0.0f}, b.sphereMesh("figure_head", 0.13f, 8, limbs, false));
+  return root;
+}
+
 }  // namespace
 
 float skinSphereRadiusMetres(float curvature) {
@@ -171,6 +193,8 @@ SampleScene buildCourtyard() {
   const int green = b.material("paint_green", {0.15f, 0.40f, 0.12f}, 0.0f, 0.6f);
   const int orange = b.material("paint_orange", {0.70f, 0.35f, 0.08f}, 0.0f, 0.4f);
   const int skin = b.material("skin", {0.80f, 0.56f, 0.46f}, 0.0f, 0.5f);
+  const int cloth = b.material("figure_cloth", {0.20f, 0.32f, 0.55f}, 0.0f, 0.8f);
+  const int limbs = b.material("figure_wood", {0.62f, 0.45f, 0.30f}, 0.0f, 0.6f);
   s.materials[static_cast<size_t>(skin)].skinCurvatureScale = kSkinCurvatureScale;
 
   // Ground: the top face of a zero-height box, one lightmap chart.
@@ -236,6 +260,36 @@ SampleScene buildCourtyard() {
   b.node(dynamic, "ball_shade", {10.0f, 0.35f, -16.5f}, b.sphereMesh("ball_orange", 0.35f, 10, orange, false));
   for (int n : b.at(dynamic).children) b.at(n).dynamic = true;
 
+  // The tiers' stage: west of the obelisks, in full sun and in front of the "plaza"
+  // camera (the overview's dynamic objects are at the edge of the dynamic shadow
+  // distance), a figure, a stack of crates, a signpost and a table, all dynamic. Only
+  // the dynamic-shadow tiers draw their shadows (soft with ESM, a hard edge with the
+  // hard tier); the static tier draws none, while the obelisk's static shadow beside
+  // them is in every tier.
+  const int stage = b.node(-1, "tiers_stage", {0, 0, 0});
+  figure(b, stage, "figure", {-9.97f, 0.0f, -0.8f}, glm::radians(-100.0f), cloth, limbs);
+  const int stack = b.node(stage, "crate_stack", {-12.25f, 0.0f, -2.23f});
+  b.at(stack).dynamic = true;
+  b.node(stack, "crate_stack_low", {0.0f, 0.4f, 0.0f}, crate);
+  const int top = b.node(stack, "crate_stack_top", {0.05f, 1.2f, -0.05f}, crateGreen);
+  b.at(top).rotation = yaw(glm::radians(30.0f));
+  const int post = b.node(stage, "signpost", {-7.21f, 0.0f, -2.51f});
+  b.at(post).dynamic = true;
+  b.node(post, "signpost_pole", {0.0f, 1.2f, 0.0f},
+         b.boxMesh("signpost_pole", {0.1f, 2.4f, 0.1f}, kAllFaces, wood, false));
+  b.node(post, "signpost_board", {0.0f, 2.05f, 0.08f},
+         b.boxMesh("signpost_board", {1.0f, 0.5f, 0.05f}, kAllFaces, wood, false));
+  const int table = b.node(stage, "table", {-12.0f, 0.0f, 2.0f});
+  b.at(table).dynamic = true;
+  b.at(table).rotation = yaw(glm::radians(20.0f));
+  b.node(table, "table_top", {0.0f, 0.72f, 0.0f},
+         b.boxMesh("table_top", {1.6f, 0.06f, 0.9f}, kAllFaces, wood, false));
+  const int tableLeg = b.boxMesh("table_leg", {0.06f, 0.69f, 0.06f}, kAllFaces, wood, false);
+  for (int i = 0; i < 4; ++i) {
+    const glm::vec3 corner{(i & 1) ? 0.7f : -0.7f, 0.345f, (i & 2) ? 0.37f : -0.37f};
+    b.node(table, "table_leg_" + std::to_string(i), corner, tableLeg);
+  }
+
   // Skin spheres in a row on the bench, smallest (highest curvature) first.
   // They are dynamic: skin belongs to characters, and a 2 cm sphere is far
   // below the lightmap's 1/6 m texels anyway.
@@ -266,6 +320,7 @@ SampleScene buildCourtyard() {
   b.camera(cameras, "overview", {0, 28.0f, 34.0f}, {0, 0, -2.0f}, 0.9f);
   b.camera(cameras, "arcade", {-17.0f, 1.7f, lampZ + 1.2f}, {6.0f, 1.2f, lampZ - 0.2f}, 1.0f);
   b.camera(cameras, "skin", bench + glm::vec3(0, 0.65f, 0.9f), bench + glm::vec3(0, 0.48f, 0), 0.6f);
+  b.camera(cameras, "plaza", {-16.4f, 3.6f, 0.13f}, {-9.19f, 0.3f, 0.68f}, 0.9f);
   return s;
 }
 

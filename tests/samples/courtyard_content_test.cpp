@@ -1,7 +1,8 @@
 // The courtyard holds what the bake and the runtime are exercised with:
 // named cameras, a low sun, a gradient sky, shape lights under the arcade,
-// dynamic objects in sun and shade, skin spheres spanning the curvature
-// range, a metallic yellow panel.
+// dynamic objects in sun and shade (among them the figure, crates and
+// signpost the plaza camera shows the shadow tiers with), skin spheres
+// spanning the curvature range, a metallic yellow panel.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -69,12 +70,12 @@ std::vector<float> numbers(const tinygltf::Value& v) {
   return out;
 }
 
-TEST_F(CourtyardContent, HasThreeNamedCamerasOnNodes) {
+TEST_F(CourtyardContent, HasFourNamedCamerasOnNodes) {
   std::set<std::string> names;
   for (const tinygltf::Node& n : model->nodes) {
     if (n.camera >= 0) names.insert(model->cameras.at(static_cast<size_t>(n.camera)).name);
   }
-  EXPECT_EQ(names, (std::set<std::string>{"overview", "arcade", "skin"}));
+  EXPECT_EQ(names, (std::set<std::string>{"overview", "arcade", "skin", "plaza"}));
   for (const tinygltf::Camera& c : model->cameras) {
     EXPECT_EQ(c.type, "perspective");
     EXPECT_GT(c.perspective.yfov, 0.1);
@@ -170,7 +171,8 @@ TEST_F(CourtyardContent, DynamicObjectsStandInSunAndInShade) {
   for (size_t i = 0; i < model->nodes.size(); ++i) {
     const tinygltf::Node& n = model->nodes[i];
     if (!isDynamic(n)) continue;
-    ASSERT_GE(n.mesh, 0) << n.name;
+    // A dynamic object is a mesh, or a group whose parts move with it.
+    ASSERT_TRUE(n.mesh >= 0 || !n.children.empty()) << n.name;
     if (n.name.rfind("skin_", 0) == 0) continue;  // the skin row is counted elsewhere
     (underArcadeRoof(position(static_cast<int>(i))) ? inShade : inSun)++;
   }
@@ -209,8 +211,10 @@ TEST_F(CourtyardContent, SkinSpheresSpanTheCurvatureRange) {
 
 TEST_F(CourtyardContent, HasAStaticMetallicYellowPanel) {
   bool found = false;
-  for (const tinygltf::Node& n : model->nodes) {
-    if (n.mesh < 0 || isDynamic(n)) continue;
+  const std::vector<bool> dynamic = dynamicNodes(*model);
+  for (size_t i = 0; i < model->nodes.size(); ++i) {
+    const tinygltf::Node& n = model->nodes[i];
+    if (n.mesh < 0 || dynamic[i]) continue;
     const tinygltf::Primitive& p = model->meshes[static_cast<size_t>(n.mesh)].primitives[0];
     if (p.material < 0) continue;
     const auto& pbr = model->materials[static_cast<size_t>(p.material)].pbrMetallicRoughness;

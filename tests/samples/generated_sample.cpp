@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 #include <sys/wait.h>
 
@@ -158,6 +159,21 @@ const tinygltf::Value& glimExtras(const tinygltf::Value& extras) {
 bool isDynamic(const tinygltf::Node& node) {
   const tinygltf::Value& glim = glimExtras(node.extras);
   return glim.IsObject() && glim.Has("dynamic") && glim.Get("dynamic").IsBool() && glim.Get("dynamic").Get<bool>();
+}
+
+std::vector<bool> dynamicNodes(const tinygltf::Model& model) {
+  std::vector<bool> dynamic(model.nodes.size(), false);
+  std::vector<std::pair<int, bool>> stack;
+  const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+  for (int root : model.scenes.at(static_cast<size_t>(sceneIndex)).nodes) stack.emplace_back(root, false);
+  while (!stack.empty()) {
+    const auto [index, parentDynamic] = stack.back();
+    stack.pop_back();
+    const tinygltf::Node& n = model.nodes.at(static_cast<size_t>(index));
+    dynamic[static_cast<size_t>(index)] = parentDynamic || isDynamic(n);
+    for (int child : n.children) stack.emplace_back(child, dynamic[static_cast<size_t>(index)]);
+  }
+  return dynamic;
 }
 
 }  // namespace glim::sample::test

@@ -40,6 +40,10 @@ std::vector<glm::mat4> worldTransforms(const tinygltf::Model& model);
 // extras.glim of a value (node, material, scene), or a null Value.
 const tinygltf::Value& glimExtras(const tinygltf::Value& extras);
 
+// The node's own extras.glim.dynamic.
 bool isDynamic(const tinygltf::Node& node);
+// Per node of the default scene: dynamic by its own flag or a dynamic ancestor's
+// (the importer's rule: a dynamic node's children move with it).
+std::vector<bool> dynamicNodes(const tinygltf::Model& model);
 
 }  // namespace glim::sample::test

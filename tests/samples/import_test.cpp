@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -21,13 +23,21 @@ struct Expected {
   size_t instances = 0, dynamic = 0, triangles = 0;
 };
 
+// Walks the node tree as the importer does: children of a dynamic node are dynamic.
 Expected expectedCounts() {
   const SampleScene s = buildCourtyard();
   Expected e;
-  for (const SampleNode& n : s.nodes) {
+  std::vector<std::pair<int, bool>> stack;
+  for (int root : s.roots) stack.emplace_back(root, false);
+  while (!stack.empty()) {
+    const auto [index, parentDynamic] = stack.back();
+    stack.pop_back();
+    const SampleNode& n = s.nodes[static_cast<size_t>(index)];
+    const bool dynamic = parentDynamic || n.dynamic;
+    for (int child : n.children) stack.emplace_back(child, dynamic);
     if (n.mesh < 0) continue;
     ++e.instances;
-    e.dynamic += n.dynamic ? 1 : 0;
+    e.dynamic += dynamic ? 1 : 0;
     e.triangles += s.meshes[static_cast<size_t>(n.mesh)].data.triangleCount();
   }
   return e;
@@ -67,7 +77,7 @@ TEST_P(CourtyardImport, MatchesWhatTheGeneratorBuilt) {
   EXPECT_EQ(scene->sky.type, cook::SkyType::Gradient);
   ASSERT_TRUE(scene->texelsPerMeter.has_value());
   EXPECT_EQ(scene->probeVolumes.size(), 1u);
-  EXPECT_EQ(scene->cameras.size(), 3u);
+  EXPECT_EQ(scene->cameras.size(), 4u);
   EXPECT_EQ(std::count_if(scene->materials.begin(), scene->materials.end(),
                           [](const cook::Material& m) { return m.skin.has_value(); }),
             1);

@@ -15,7 +15,9 @@ namespace {
 
 std::set<int> staticMeshes(const tinygltf::Model& model) {
   std::set<int> meshes;
-  for (const tinygltf::Node& n : model.nodes) if (n.mesh >= 0 && !isDynamic(n)) meshes.insert(n.mesh);
+  const std::vector<bool> dynamic = dynamicNodes(model);
+  for (size_t i = 0; i < model.nodes.size(); ++i)
+    if (model.nodes[i].mesh >= 0 && !dynamic[i]) meshes.insert(model.nodes[i].mesh);
   return meshes;
 }
 
