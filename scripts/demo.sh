@@ -49,8 +49,9 @@ for device in ios-sgx535 ios-sgx543; do
   "$bin/glim-view" "$out/courtyard-ios.glim" -o "$out/render/ios-gles2-$device-arcade.png" --api gles2 \
     --camera arcade --size 960x540 --device "$device"
 done
-"$bin/glim-tiers" "$out/courtyard-pc.glim" -o "$out/render/tiers-gles2.png" --api gles2 --camera overview
-"$bin/glim-tiers" "$out/courtyard-pc.glim" -o "$out/render/tiers-gl3.png" --api gl3 --camera arcade
+# The plaza camera looks at the dynamic figure and props in the sun: the view that tells the tiers apart.
+"$bin/glim-tiers" "$out/courtyard-pc.glim" -o "$out/render/tiers-gles2.png" --api gles2 --camera plaza
+"$bin/glim-tiers" "$out/courtyard-pc.glim" -o "$out/render/tiers-gl3.png" --api gl3 --camera plaza
 
 step "skin comparisons (spheres LUT vs approximation, head Lambert / approximation / LUT)"
 "$bin/glim-skin" -o "$out/skin"
