@@ -51,9 +51,6 @@ Result<render::ViewSetup> makeView(gfx::FeatureLevel api, TierRequest tier, cons
 glm::mat4 awayTransform() { return glm::translate(glm::mat4(1.0f), glm::vec3(80.0f, 0.0f, 80.0f)); }
 glm::mat4 bakedTransform() { return glm::translate(glm::mat4(1.0f), tierLevelLayout().dynamicBoxPosition); }
 
-struct Box {
-  glm::vec3 lo, hi;
-};
 Box dynamicBox(const glm::mat4& transform) {
   const TierLevelLayout& L = tierLevelLayout();
   glm::vec3 t(transform[3]);
@@ -61,35 +58,6 @@ Box dynamicBox(const glm::mat4& transform) {
           t + glm::vec3(L.dynamicBoxHalf.x, 2.0f * L.dynamicBoxHalf.y, L.dynamicBoxHalf.z)};
 }
 Box staticBox() { return {tierLevelLayout().staticBoxMin, tierLevelLayout().staticBoxMax}; }
-
-bool rayHitsBox(const glm::vec3& o, const glm::vec3& d, const Box& b) {
-  float t0 = 0.0f, t1 = 1e30f;
-  for (int a = 0; a < 3; ++a) {
-    if (std::fabs(d[a]) < 1e-12f) {
-      if (o[a] < b.lo[a] || o[a] > b.hi[a]) return false;
-      continue;
-    }
-    float ta = (b.lo[a] - o[a]) / d[a], tb = (b.hi[a] - o[a]) / d[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-// Whether any of the pixel's centre and corners (one pixel of margin) sees the box.
-bool boxCovers(const render::CameraView& cam, const Box& box, int x, int y, int w, int h) {
-  const glm::mat4 inv = glm::inverse(cam.proj * cam.view);
-  for (float dy : {-1.0f, 0.5f, 2.0f})
-    for (float dx : {-1.0f, 0.5f, 2.0f}) {
-      float nx = (float(x) + dx) / float(w) * 2.0f - 1.0f, ny = 1.0f - (float(y) + dy) / float(h) * 2.0f;
-      glm::vec4 far = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
-      glm::vec3 dir = glm::vec3(far) / far.w - cam.position;
-      if (rayHitsBox(cam.position, dir, box)) return true;
-    }
-  return false;
-}
 
 // The ground point the sun's ray through `p` reaches.
 glm::vec3 groundShadowOf(const glm::vec3& p) {

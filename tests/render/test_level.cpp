@@ -1,6 +1,8 @@
 #include "tests/render/test_level.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -189,6 +191,39 @@ std::optional<glm::vec2> projectToPixel(const render::CameraView& camera, const 
   if (!(clip.w > 0.0f)) return std::nullopt;
   glm::vec3 ndc = glm::vec3(clip) / clip.w;
   return glm::vec2((ndc.x * 0.5f + 0.5f) * float(width), (0.5f - ndc.y * 0.5f) * float(height));
+}
+
+bool rayHitsBox(const glm::vec3& o, const glm::vec3& d, const Box& b) {
+  float t0 = 0.0f, t1 = 1e30f;
+  for (int a = 0; a < 3; ++a) {
+    if (std::fabs(d[a]) < 1e-12f) {
+      if (o[a] < b.lo[a] || o[a] > b.hi[a]) return false;
+      continue;
+    }
+    float ta = (b.lo[a] - o[a]) / d[a], tb = (b.hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+bool boxesCover(const render::CameraView& cam, const std::vector<Box>& boxes, int x, int y, int w, int h) {
+  const glm::mat4 inv = glm::inverse(cam.proj * cam.view);
+  for (float dy : {-1.0f, 0.5f, 2.0f})
+    for (float dx : {-1.0f, 0.5f, 2.0f}) {
+      float nx = (float(x) + dx) / float(w) * 2.0f - 1.0f, ny = 1.0f - (float(y) + dy) / float(h) * 2.0f;
+      glm::vec4 far = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+      glm::vec3 dir = glm::vec3(far) / far.w - cam.position;
+      for (const Box& box : boxes)
+        if (rayHitsBox(cam.position, dir, box)) return true;
+    }
+  return false;
+}
+
+bool boxCovers(const render::CameraView& cam, const Box& box, int x, int y, int w, int h) {
+  return boxesCover(cam, {box}, x, y, w, h);
 }
 
 std::vector<platform::Provider> testProviders() {

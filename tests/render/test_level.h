@@ -50,6 +50,15 @@ render::CameraView mainCamera(float aspect);
 std::optional<glm::vec2> projectToPixel(const render::CameraView& camera, const glm::vec3& world, int width,
                                         int height);
 
+// An axis-aligned box in world space, and whether pixels see one.
+struct Box {
+  glm::vec3 lo, hi;
+};
+bool rayHitsBox(const glm::vec3& origin, const glm::vec3& direction, const Box& box);
+// Whether any of the pixel's centre and corners (one pixel of margin) sees one of the boxes.
+bool boxesCover(const render::CameraView& camera, const std::vector<Box>& boxes, int x, int y, int width, int height);
+bool boxCovers(const render::CameraView& camera, const Box& box, int x, int y, int width, int height);
+
 // The context providers the render tests use: the default order, or the one named by
 // $GLIM_TEST_PROVIDER (egl-surfaceless, egl-device, egl, osmesa) to run the goldens
 // and measurements on a particular provider.
