@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the bundled sample level: set up, build, generate the courtyard level,
-# inspect it, bake it for every target, verify the cooked files, render them headless, and report
-# device capabilities.
+# inspect it, plan its bake, bake it once and pack it for every target, verify the cooked
+# files, render them headless, and report device capabilities.
 # Outputs go to out/ (or $GLIM_OUT).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,14 +26,12 @@ step "inspect"
 
 # Draft quality keeps the demo to a few minutes on two cores; drop it for the default bake.
 quality="${GLIM_QUALITY:-draft}"
-step "bake for pc (quality $quality, with --dump)"
-"$bin/glimcook" bake "$out/courtyard/courtyard.gltf" -o "$out/courtyard-pc.glim" --target pc \
-  --quality "$quality" --dump "$out/courtyard-dump"
-"$bin/glimcook" verify "$out/courtyard-pc.glim"
-for target in ios mac; do
-  step "bake for $target (quality $quality)"
-  "$bin/glimcook" bake "$out/courtyard/courtyard.gltf" -o "$out/courtyard-$target.glim" --target "$target" \
-    --quality "$quality"
+step "plan: what the bake will do and why, and what it will cost"
+"$bin/glimcook" plan "$out/courtyard/courtyard.gltf" --quality "$quality" | tee "$out/courtyard-plan.txt"
+step "bake once, pack for ios, mac and pc (quality $quality, with --dump)"
+"$bin/glimcook" bake "$out/courtyard/courtyard.gltf" --target ios,mac,pc -o "$out" --quality "$quality" \
+  --dump "$out/courtyard-dump"
+for target in ios mac pc; do
   "$bin/glimcook" verify "$out/courtyard-$target.glim"
 done
 
@@ -60,6 +58,7 @@ step "outputs"
 echo "sample level (glTF):      $out/courtyard/courtyard.gltf"
 echo "sample level (Draco glTF): $out/courtyard/courtyard-draco.gltf"
 echo "importer report:          $out/courtyard-inspect.txt"
+echo "bake plan:                $out/courtyard-plan.txt"
 for target in ios mac pc; do
 echo "cooked level ($target):      $out/courtyard-$target.glim"
 done
