@@ -181,8 +181,7 @@ BakeOptions referenceOptions(const BakeOptions& base, int cubeRes) {
   o.interpolationThreshold = 0.0f;
   o.oneSidedInterpolation = false;
   o.adaptiveRays = false;
-  o.bounces = -1;
-  o.autoEpsilon = 1e-5;
+  if (o.bounces < 0) o.autoEpsilon = 1e-5;  // an explicit bounce count (--bounces 0: sky visibility) is kept
   o.staticShadowRays = true;
   o.dumpDir.clear();
   o.targets.clear();
