@@ -320,6 +320,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     po.jitter = st.jitter;
     po.threads = st.threads;
     po.placement.defaultSpacing = st.probeSpacing;
+    po.placement.spacingOverride = options.probeSpacing;
     po.placement.everythingProbeLit = options.effect(Effect::Lightmap) == EffectMode::Off;
     po.placement.wholeSceneVolume = plan[Effect::Probes].forced;
     if (options.progress)

@@ -382,7 +382,16 @@ Result<SweepResult> runSweep(const Scene& scene, const SweepOptions& options) {
   if (ec) return makeError(options.outDir + ": cannot create: " + ec.message());
 
   SweepResult out;
-  const BakeOptions refOptions = referenceOptions(options.base, options.referenceCubeRes);
+  BakeOptions refOptions = referenceOptions(options.base, options.referenceCubeRes);
+  // Varied densities are measured against a reference at the finest of them: a coarse setting's
+  // blur is then part of its error, and a fine one is not penalised for detail the reference lacks.
+  for (const SweepKnob& k : options.knobs)
+    if (k.name == "texels-per-meter")
+      for (const std::string& v : k.values) {
+        BakeOptions scratch;
+        if (applyBakeOption(scratch, *findBakeOption(k.name), v).ok())
+          refOptions.texelsPerMeter = std::max(refOptions.texelsPerMeter, scratch.texelsPerMeter);
+      }
   auto refPlan = planBake(scene, refOptions);
   if (!refPlan) return refPlan.error();
   const std::string key = options.sceneKey.empty() ? "" : options.sceneKey + "-" + hex(fnv(refPlan->json(0).data(), refPlan->json(0).size()));

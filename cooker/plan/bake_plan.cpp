@@ -134,6 +134,7 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.shadowMapResolution = o.shadowMapResolution > 0 ? o.shadowMapResolution : p.shadowMapResolution;
   s.staticShadowRays = o.staticShadowRays;
   s.probeSpacing = o.probeSpacing > 0.0f ? o.probeSpacing : 2.0f;
+  s.probeSpacingForced = o.probeSpacing > 0.0f;
   s.threads = o.threads;
   return s;
 }
@@ -341,7 +342,10 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
       content += (content.empty() ? "" : " and ") + count(plan.probeLitInstances, "probe-lit static instance", "probe-lit static instances");
     if (!scene.probeVolumes.empty())
       decide(Effect::Probes, true, count(scene.probeVolumes.size(), "probe volume is", "probe volumes are") +
-                                       " given in extras.glim.probes" + (content.empty() ? "" : " for " + content));
+                                       " given in extras.glim.probes" + (content.empty() ? "" : " for " + content) +
+                                       (plan.settings.probeSpacingForced
+                                            ? ", spacing " + num(plan.settings.probeSpacing) + " m (--probe-spacing)"
+                                            : std::string()));
     else if (!content.empty())
       decide(Effect::Probes, true, content + ": a default volume around them, spacing " + num(plan.settings.probeSpacing) + " m");
     else

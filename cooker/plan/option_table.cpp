@@ -203,8 +203,8 @@ std::vector<BakeOptionSpec> makeTable() {
                [](const O& o) -> std::string { return o.staticShadowRays ? "rays" : ""; },
                [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
   t.push_back({"probe-spacing", OptionType::Number, "M", 0, 1000, true, "",
-               "Metres between probes of the default volume around probe-lit and dynamic content (volumes "
-               "given in extras.glim.probes keep their own).",
+               "Metres between probes: of the default volume around probe-lit and dynamic content and, when "
+               "given, of the volumes in extras.glim.probes too.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
                  double x = 0;
                  if (Status s = checkNumber(sp, v, x); !s) return s;

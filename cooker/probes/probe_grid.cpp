@@ -104,7 +104,7 @@ Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementO
                          " are not a finite box with min <= max");
       if (!(v.spacing > 0.0f) || !std::isfinite(v.spacing))
         return makeError(name + ": " + what + ": spacing must be a positive number of metres, got " + num(v.spacing));
-      add(v.min, v.max, v.spacing, what);
+      add(v.min, v.max, options.spacingOverride > 0.0f ? options.spacingOverride : v.spacing, what);
     }
     return out;
   }

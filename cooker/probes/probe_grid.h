@@ -38,6 +38,7 @@ struct ProbePlacementOptions {
   // The bake plan's forced cases: every static instance counts as probe-lit (the lightmap is
   // left out), and with nothing probe-lit the default volume spans the whole scene.
   bool everythingProbeLit = false;
+  float spacingOverride = 0.0f;              // > 0: every grid's spacing (--probe-spacing), given volumes too
   bool wholeSceneVolume = false;
 };
 
