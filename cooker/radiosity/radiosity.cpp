@@ -4,8 +4,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
 #include <thread>
 
+#include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/direct_light.h"
 #include "cooker/radiosity/sky.h"
 #include "cooker/radiosity/surface_material.h"
@@ -40,6 +44,7 @@ struct BakePoints {
   std::vector<CapturePoint> points;
   std::vector<glm::vec3> normals;      // where irradiance is evaluated (shading normal)
   std::vector<SurfaceMaterial> materials;
+  std::vector<int> instanceOf;         // the scene instance of every point (the tail's groups)
   // Texel points: (page, texel) of point i < texelCount.
   std::vector<std::pair<int, size_t>> texelOf;
   size_t texelCount = 0;
@@ -65,6 +70,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
       b.texelSpacing.push_back(density > 0.0f ? 1.0f / density : 0.0f);
       b.points.push_back({t.position, t.geometricNormal, false});
       b.normals.push_back(t.normal);
+      b.instanceOf.push_back(t.instance);
       b.texelOf.emplace_back(int(pg), i);
     }
   }
@@ -105,6 +111,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
         wn = len > 0.0f ? wn / len : glm::vec3(0.0f, 1.0f, 0.0f);
         b.points.push_back({glm::vec3(inst.transform * glm::vec4(prim.positions[v], 1.0f)), wn, false});
         b.normals.push_back(wn);
+        b.instanceOf.push_back(int(ii));
         b.materials.push_back(surfaceMaterialAtVertex(scene, inst.mesh, int(pi), uint32_t(v)));
       }
     }
@@ -489,9 +496,30 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   std::vector<glm::vec3> prevE(pts.points.size(), glm::vec3(0.0f));
   double accumulatedEnergy = 0.0;
 
-  auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters) {
+  // Convergence of the bounces: per (instance, channel) irradiance sums of every pass, and the
+  // last passes' SH for the tail (bounceExtrapolation only).
+  const bool extrapolate = options.bounceExtrapolation && options.bouncesOn;
+  const size_t groups = scene.instances.size();
+  std::vector<std::vector<glm::dvec3>> groupIncrements;  // [bounce pass][instance]
+  std::vector<glm::dvec3> groupTotals(groups, glm::dvec3(0.0));
+  std::deque<std::vector<math::Sh1Rgb>> recentSh;        // the last kTailPasses bounce passes
+  constexpr size_t kTailPasses = 3;
+
+  // share: of the first pass's rays (laterPassRays); 1 = as configured.
+  auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters, double share) {
     auto start = std::chrono::steady_clock::now();
     CaptureOptions passOptions = co;
+    if (share < 1.0) {
+      if (co.sampler == CaptureSampler::Hemisphere) {
+        const int firstRows = co.hemisphereSamples > 0
+                                  ? std::max(1, int(std::lround(std::sqrt(double(co.hemisphereSamples) / 3.0))))
+                                  : std::max(1, co.cubeResolution);
+        const int rows = laterPassResolution(firstRows, share);
+        passOptions.hemisphereSamples = 3 * rows * rows;
+      } else {
+        passOptions.cubeResolution = laterPassResolution(co.cubeResolution, share);
+      }
+    }
     passOptions.seed = options.seed + uint32_t(pass) * 7919u;  // new strata per pass
     if (options.progress) passOptions.progress = [&](size_t done, size_t all) { options.progress(pass, done, all); };
     // Pass 1 without emissive geometry or shape lights: every hit is black, the sky is all there
@@ -531,6 +559,16 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       }
     }
     accumulatedEnergy += rep.energy;
+    if (extrapolate) {
+      std::vector<glm::dvec3> sums(groups, glm::dvec3(0.0));
+      for (size_t i = 0; i < pts.points.size(); ++i) sums[size_t(pts.instanceOf[i])] += glm::dvec3(prevE[i]);
+      for (size_t g = 0; g < groups; ++g) groupTotals[g] += sums[g];
+      if (pass >= 2) {
+        groupIncrements.push_back(std::move(sums));
+        recentSh.push_back(r.sh);
+        if (recentSh.size() > kTailPasses) recentSh.pop_front();
+      }
+    }
     rep.relativeGain = accumulatedEnergy > 0.0 ? rep.energy / accumulatedEnergy : 0.0;
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.rays += rep.rays;
@@ -544,12 +582,86 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   std::vector<glm::vec3> lo(pts.points.size());
   if (emitters) {
     for (size_t i = 0; i < pts.points.size(); ++i) lo[i] = pts.materials[i].emission;
-    runPass(1, lo, true);
+    runPass(1, lo, true, 1.0);
   } else {
     out.notes.push_back(options.emissivePass
                             ? "pass 1: skipped, the scene has no sky, emissive surface, shape light or point/spot light"
                             : "pass 1: skipped, the plan leaves the emitters out");
   }
+
+  // The tail of every (instance, channel) series from the bounce passes so far.
+  struct GroupTail {
+    glm::dvec3 ratio{0.0};
+    glm::dvec3 factor{0.0};  // tail = factor × (the mean of the last passes' increments, r-weighted)
+  };
+  auto estimateTails = [&](std::vector<GroupTail>& tails) {
+    BounceTail sum;
+    tails.assign(groups, GroupTail{});
+    const size_t n = groupIncrements.size();
+    glm::dvec3 total(0.0), tail(0.0), bound(0.0), remaining(0.0);
+    // How far each instance's points are from decaying by its ratio: Σ |E_n − r·E_n−1| per
+    // channel, with the ratios estimated below (a part of the instance that decays at another
+    // rate, or noise, shows here; the tail multiplies it).
+    std::vector<glm::dvec3> deviation(groups, glm::dvec3(0.0));
+    std::vector<std::array<TailEstimate, 3>> estimates(groups);
+    for (size_t g = 0; g < groups; ++g)
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> series(n);
+        for (size_t k = 0; k < n; ++k) series[k] = groupIncrements[k][g][c];
+        estimates[g][size_t(c)] = estimateTail(series);
+      }
+    if (recentSh.size() >= 2) {
+      const auto& shN = recentSh[recentSh.size() - 1];
+      const auto& shP = recentSh[recentSh.size() - 2];
+      for (size_t i = 0; i < pts.points.size(); ++i) {
+        const size_t g = size_t(pts.instanceOf[i]);
+        const glm::dvec3 eN(glm::max(math::shIrradiance(shN[i], pts.normals[i]), glm::vec3(0.0f)));
+        const glm::dvec3 eP(glm::max(math::shIrradiance(shP[i], pts.normals[i]), glm::vec3(0.0f)));
+        for (int c = 0; c < 3; ++c)
+          if (estimates[g][size_t(c)].extrapolate) deviation[g][c] += std::abs(eN[c] - estimates[g][size_t(c)].ratio * eP[c]);
+      }
+    }
+    for (size_t g = 0; g < groups; ++g) {
+      total += groupTotals[g];
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> series(n);
+        for (size_t k = 0; k < n; ++k) series[k] = groupIncrements[k][g][c];
+        const double last = n ? series[n - 1] : 0.0;
+        if (!(last > 0.0)) continue;
+        ++sum.series;
+        const TailEstimate t = estimates[g][size_t(c)];
+        if (!t.extrapolate) {
+          // No tail: what is left is at least what a geometric decay at the last ratio would
+          // still add, and unknown (so the bake goes on) while the increments do not shrink.
+          if (!*sum.firstRefusal) sum.firstRefusal = t.why;
+          const double r = n >= 2 && series[n - 2] > 0.0 ? last / series[n - 2] : 1.0;
+          remaining[c] += r < 1.0 ? last * r / (1.0 - r) : std::numeric_limits<double>::infinity();
+          continue;
+        }
+        ++sum.extrapolated;
+        // The tail multiplies the r-weighted mean of the last kTailPasses increments (each
+        // an estimate of the last one under a constant ratio, so the mean is less noisy).
+        double mean = 0.0, weight = 1.0;
+        const size_t m = std::min(kTailPasses, n);
+        for (size_t j = 0; j < m; ++j, weight *= t.ratio) mean += weight * series[n - 1 - j];
+        mean /= double(m);
+        tails[g].ratio[c] = t.ratio;
+        tails[g].factor[c] = t.tailFactor;
+        const double b = t.boundFactor * std::max(mean, last) + t.tailFactor * std::abs(mean - last) +
+                         t.tailFactor * deviation[g][c];
+        tail[c] += t.tailFactor * mean;
+        bound[c] += b;
+        remaining[c] += b;
+      }
+    }
+    auto luma = [](const glm::dvec3& v) { return double(math::luma(glm::vec3(v))); };
+    sum.total = luma(total + tail);
+    sum.tail = luma(tail);
+    sum.bound = luma(bound);
+    sum.remaining = luma(remaining);
+    return sum;
+  };
+  std::vector<GroupTail> tails;
 
   // Pass 2: the analytic lights (with visibility) and pass 1, reflected.
   if (!hasSun && !emitters) {
@@ -562,12 +674,55 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
         if (bounce == 1 && hasSun) source += irradianceFrom(sunSamples[i], pts.normals[i]);
         lo[i] = pts.materials[i].albedo * kInvPi * source;
       }
-      runPass(bounce + 1, lo, false);
+      // Passes that see only reflected light need fewer rays (laterPassRays); the sun's bounce
+      // is a direct pass.
+      double share = 1.0;
+      if (!(bounce == 1 && hasSun)) {
+        double direct = 0.0;
+        for (const PassReport& p : out.passes)
+          if (p.pass == 1 || (p.pass == 2 && hasSun)) direct = std::max(direct, p.energy);
+        share = laterPassShare(options.laterPassRays, out.passes.empty() ? 0.0 : out.passes.back().energy, direct);
+      }
+      runPass(bounce + 1, lo, false, share);
       const PassReport& last = out.passes.back();
-      if (options.bounces < 0 && bounce >= 1 && (last.energy <= 0.0 || last.relativeGain < options.autoEpsilon)) break;
+      if (extrapolate) {
+        out.tail = estimateTails(tails);
+        if (options.bounces < 0 && (last.energy <= 0.0 || out.tail.remaining < options.autoEpsilon * out.tail.total))
+          break;
+      } else if (options.bounces < 0 && bounce >= 1 && (last.energy <= 0.0 || last.relativeGain < options.autoEpsilon)) {
+        break;
+      }
     }
-    if (options.bounces < 0 && options.bouncesOn && !out.passes.empty() && out.passes.back().relativeGain >= options.autoEpsilon)
+    const bool converged = extrapolate ? out.tail.remaining < options.autoEpsilon * out.tail.total
+                                       : !out.passes.empty() && out.passes.back().relativeGain < options.autoEpsilon;
+    if (options.bounces < 0 && options.bouncesOn && !out.passes.empty() && !converged && out.passes.back().energy > 0.0)
       out.notes.push_back("bounces auto: stopped at the " + std::to_string(options.maxPasses) + "-pass ceiling");
+    if (extrapolate && !recentSh.empty()) {
+      // Every point's tail: its instance's factor per channel × the r-weighted mean of its
+      // last increments.
+      for (size_t i = 0; i < pts.points.size(); ++i) {
+        const GroupTail& t = tails[size_t(pts.instanceOf[i])];
+        if (t.factor == glm::dvec3(0.0)) continue;
+        for (int c = 0; c < 3; ++c) {
+          if (!(t.factor[c] > 0.0)) continue;
+          for (int k = 0; k < 4; ++k) {
+            double mean = 0.0, weight = 1.0;
+            for (size_t j = 0; j < recentSh.size(); ++j, weight *= t.ratio[c])
+              mean += weight * double(recentSh[recentSh.size() - 1 - j][i].c[size_t(k)][c]);
+            accumulated[i].c[size_t(k)][c] += float(t.factor[c] * mean / double(recentSh.size()));
+          }
+        }
+      }
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "bounce tail: %zu of %zu instance channels extrapolated, %.2f %% of the total, error bound %.3f %%",
+                    out.tail.extrapolated, out.tail.series, out.tail.total > 0.0 ? 100.0 * out.tail.tail / out.tail.total : 0.0,
+                    out.tail.total > 0.0 ? 100.0 * out.tail.bound / out.tail.total : 0.0);
+      out.notes.push_back(std::string(line) + (out.tail.extrapolated < out.tail.series
+                                                   ? std::string("; the others are the plain series (") +
+                                                         out.tail.firstRefusal + ")"
+                                                   : std::string()));
+    }
   }
 
   {

@@ -29,6 +29,18 @@ struct RadiosityOptions {
   int bounces = -1;            // passes after the first; -1 = auto
   double autoEpsilon = 1e-3;   // auto: stop when a pass adds less than this share of the accumulated energy
   int maxPasses = 100;         // auto's ceiling
+  // Convergence of the bounces (docs/bake.md "Convergence of the bounces"); off and 1 = the
+  // plain series, bit for bit.
+  // Tail extrapolation: per instance and colour channel, once the ratio r of successive
+  // passes' energies has settled, every point gets its geometric tail r/(1−r) × its last
+  // increments (bounce_convergence.h); auto then stops when the tails' error bounds plus what
+  // the series without a tail would still add at their last ratio are below autoEpsilon of
+  // the total.
+  bool bounceExtrapolation = false;
+  // Passes that see only reflected light (pass 2 without a sun, pass ≥ 3) trace this share of
+  // the first pass's rays × their predicted energy relative to the brightest direct pass, at
+  // least 1/16 of them; 1 = every pass as the first.
+  double laterPassRays = 1.0;
   bool jitter = false;
   CaptureSampler sampler = CaptureSampler::Cube;
   int hemisphereSamples = 0;   // CaptureSampler::Hemisphere: rays per texel; 0 = 3·cubeResolution²
@@ -76,6 +88,18 @@ struct PassReport {
   double relativeGain = 0.0;  // energy / accumulated energy after the pass
 };
 
+// The geometric tail of the bounces (RadiosityOptions::bounceExtrapolation).
+struct BounceTail {
+  size_t series = 0;        // (instance, colour channel) series that carried light in the last bounce
+  size_t extrapolated = 0;  // of those, the ones given a tail
+  const char* firstRefusal = "";  // why the first series without a tail has none
+  // Luma of per-point irradiance sums over every bake point (texels and vertices):
+  double total = 0.0;       // passes + tail
+  double tail = 0.0;        // the tail
+  double bound = 0.0;       // the tail's error bound
+  double remaining = 0.0;   // bound + what the series without a tail would add at their last ratio (∞ if ≥ 1)
+};
+
 struct FinalLighting;  // opaque: every bake point's final outgoing radiance, for later captures
 
 struct LightmapLighting {
@@ -88,6 +112,7 @@ struct LightmapLighting {
   // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and tests).
   std::vector<std::vector<std::vector<glm::vec3>>> passIrradiance;
   std::vector<PassReport> passes;
+  BounceTail tail;                 // bounceExtrapolation only
   std::vector<std::string> notes;  // what was skipped and why
   uint64_t rays = 0;
   uint64_t lightSamples = 0;       // (point, analytic light) pairs sampled, each with a shadow ray

@@ -43,6 +43,19 @@ inline void addBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi, bool inward, int 
   s.instances.push_back(inst);
 }
 
+// Moves the mesh of the last instance into the one before it as a second primitive and drops
+// the instance: one instance made of two parts. Their lightmap UVs are squeezed into the left
+// and the right 40 % of the UV square, a fifth of it apart, so that no lookup of one part
+// reads the other's texels.
+inline void mergeLastTwoInstances(cook::Scene& s) {
+  cook::Primitive moved = s.meshes[size_t(s.instances.back().mesh)].primitives.front();
+  s.instances.pop_back();
+  cook::Mesh& kept = s.meshes[size_t(s.instances.back().mesh)];
+  for (glm::vec2& uv : kept.primitives.front().uv1) uv.x *= 0.4f;
+  for (glm::vec2& uv : moved.uv1) uv.x = 0.6f + 0.4f * uv.x;
+  kept.primitives.push_back(moved);
+}
+
 inline int addMaterial(cook::Scene& s, glm::vec3 albedo, glm::vec3 emissive = glm::vec3(0.0f)) {
   cook::Material m;
   m.baseColorFactor = glm::vec4(albedo, 1.0f);

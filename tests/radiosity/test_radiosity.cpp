@@ -1,11 +1,14 @@
 // Radiosity passes against analytic answers: white furnace, uniform sky, leaks, determinism.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 
 #include "bake_scenes.h"
 #include "cooker/capture/embree_capture.h"
+#include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/radiosity.h"
 #include "runtime/math/color.h"
 
@@ -15,6 +18,7 @@ using namespace glim::cook;
 using glim::test::addBox;
 using glim::test::addGround;
 using glim::test::addMaterial;
+using glim::test::mergeLastTwoInstances;
 constexpr double kPi = 3.14159265358979323846;
 
 struct Baked {
@@ -426,6 +430,178 @@ TEST(Radiosity, AdaptiveRaysUnderAUniformSkyKeepTheOpenGroundAtPiL) {
     ++checked;
   }
   EXPECT_GT(checked, 100u);
+}
+
+// ---- Convergence of the bounces (bounce_convergence.h) ----
+
+TEST(BounceTail, AGeometricSeriesGetsItsExactTail) {
+  const std::vector<double> series = {5.0, 4.5, 4.05, 3.645, 3.2805};
+  const TailEstimate t = estimateTail(series);
+  ASSERT_TRUE(t.extrapolate) << t.why;
+  EXPECT_NEAR(t.ratio, 0.9, 1e-12);
+  EXPECT_NEAR(t.tailFactor * series.back(), 3.2805 * 9.0, 1e-9);
+  // With the ratio constant the bound allows for kRatioFloor only: ~1 % of the last increment.
+  EXPECT_GT(t.boundFactor, 0.0);
+  EXPECT_LT(t.boundFactor, 0.011);
+}
+
+TEST(BounceTail, NoTailWhereTheIncrementsDoNotDecayGeometrically) {
+  // Too short, a dark bounce, growing increments, a rising ratio (two parts decaying at 0.9
+  // and 0.4), a ratio that jumps about, a ratio whose changes do not shrink.
+  EXPECT_FALSE(estimateTail({1.0, 0.9, 0.81}).extrapolate);
+  EXPECT_FALSE(estimateTail({1.0, 0.0, 0.5, 0.25}).extrapolate);
+  EXPECT_FALSE(estimateTail({1.0, 1.2, 1.3, 1.35}).extrapolate);
+  std::vector<double> mixture;
+  for (int k = 1; k <= 6; ++k) mixture.push_back(std::pow(0.9, k) + std::pow(0.4, k));
+  EXPECT_STREQ(estimateTail(mixture).why, "the ratio is rising");
+  EXPECT_STREQ(estimateTail({1.0, 0.5, 0.4, 0.1}).why, "the ratio is unstable");
+  // Ratios 0.9, 0.87, 0.84: a change of 0.03 after one of 0.03.
+  EXPECT_STREQ(estimateTail({1.0, 0.9, 0.783, 0.65772}).why, "the ratio is not settling");
+  EXPECT_STREQ(estimateTail({1.0, 0.9999, 0.9998, 0.9997}).why, "the ratio is too close to 1");
+}
+
+TEST(BounceTail, TheBoundCoversARatioThatSettlesGeometrically) {
+  // Ratios approaching 0.8 from above, their changes halving: Δ_k+1 = Δ_k (0.8 + 0.1·2^−k).
+  std::vector<double> series = {1.0};
+  for (int k = 1; k < 60; ++k) series.push_back(series.back() * (0.8 + 0.1 * std::pow(0.5, k)));
+  for (size_t n = 6; n < 12; ++n) {
+    std::vector<double> head(series.begin(), series.begin() + long(n));
+    const TailEstimate t = estimateTail(head);
+    ASSERT_TRUE(t.extrapolate) << n << ": " << t.why;
+    double truth = 0.0;
+    for (size_t k = n; k < series.size(); ++k) truth += series[k];
+    EXPECT_LE(std::abs(t.tailFactor * head.back() - truth), t.boundFactor * head.back()) << n;
+    EXPECT_GE(t.tailFactor * head.back(), truth) << "ratios from above: the tail errs high, within the bound";
+  }
+}
+
+TEST(BounceTail, LaterPassesTraceFewerRaysWithAFloor) {
+  EXPECT_EQ(laterPassShare(1.0, 0.1, 1.0), 1.0) << "1 = every pass as the first";
+  EXPECT_DOUBLE_EQ(laterPassShare(0.25, 0.8, 1.0), 0.2);
+  EXPECT_DOUBLE_EQ(laterPassShare(0.25, 1e-6, 1.0), 1.0 / 16.0);
+  EXPECT_EQ(laterPassResolution(32, 1.0), 32);
+  EXPECT_EQ(laterPassResolution(32, 0.25), 16);
+  EXPECT_EQ(laterPassResolution(32, 1.0 / 64.0), 8) << "at least a quarter of the rows";
+  EXPECT_EQ(laterPassResolution(8, 0.01), 4);
+  EXPECT_EQ(laterPassResolution(3, 0.01), 3);
+}
+
+// The closed white furnace at albedo 0.9: every texel's E = π·Le/(1−a).
+Scene whiteFurnace(float albedo, float Le) {
+  Scene s;
+  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(albedo), glm::vec3(Le)));
+  return s;
+}
+
+RadiosityOptions convergingOptions() {
+  RadiosityOptions ro;
+  ro.sampler = CaptureSampler::Hemisphere;
+  ro.cubeResolution = 12;
+  ro.bounceExtrapolation = true;
+  ro.laterPassRays = 0.25;
+  return ro;
+}
+
+uint64_t raysOfPass(const LightmapLighting& l, int pass) {
+  for (const PassReport& p : l.passes)
+    if (p.pass == pass) return p.rays;
+  return 0;
+}
+
+TEST(Radiosity, WhiteFurnaceAtAlbedo09ConvergesWithinOnePercentInSixFirstPasses) {
+  const float a = 0.9f, Le = 0.7f;
+  Scene s = whiteFurnace(a, Le);
+  Baked b = bake(s, 4.0f, convergingOptions());
+  const double want = kPi * Le / (1.0 - a);
+  size_t checked = 0;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+      if (!b.texels.pages[pg].texels[i].valid()) continue;
+      ASSERT_NEAR(b.irradiance[pg][i].g, want, 0.01 * want) << "texel " << i;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300u);
+  const double firstPasses = double(b.lighting.rays) / double(raysOfPass(b.lighting, 1));
+  EXPECT_LE(firstPasses, 6.0);
+  std::printf("white furnace, albedo 0.9: %zu passes, %.2f first-pass equivalents of rays\n", b.lighting.passes.size(),
+              firstPasses);
+  EXPECT_EQ(b.lighting.tail.extrapolated, b.lighting.tail.series);
+  EXPECT_LT(b.lighting.tail.bound, 1e-3 * b.lighting.tail.total);
+  EXPECT_LT(raysOfPass(b.lighting, 3), raysOfPass(b.lighting, 1) / 2) << "later passes trace fewer rays";
+  // The plain series at the same ε needs about 45 passes and ends 0.9 % low.
+  RadiosityOptions plain;
+  plain.sampler = CaptureSampler::Hemisphere;
+  plain.cubeResolution = 12;
+  Baked p = bake(s, 4.0f, plain);
+  EXPECT_GT(double(p.lighting.rays) / double(raysOfPass(p.lighting, 1)), 30.0);
+}
+
+TEST(Radiosity, TheTailNeverOvershootsWhereTheIncrementsDoNotDecayGeometrically) {
+  // One instance, two closed boxes apart, albedo 0.9 and 0.7, both emitting: the instance's
+  // increments are 0.9^k + 0.7^k, whose ratio rises for many passes and settles slowly
+  // (its changes shrink by 0.7/0.9 per pass). The result must stay
+  // within 1 % of the plain series run to convergence, texel by texel.
+  Scene s;
+  const float Le = 0.7f, kDimAlbedo = 0.7f;
+  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
+  addBox(s, glm::vec3(4, -1, -1), glm::vec3(6, 1, 1), /*inward=*/true, addMaterial(s, glm::vec3(kDimAlbedo), glm::vec3(Le)));
+  mergeLastTwoInstances(s);
+  ASSERT_EQ(s.instances.size(), 1u);
+  Baked tail = bake(s, 4.0f, convergingOptions());
+  RadiosityOptions plain = convergingOptions();
+  plain.bounceExtrapolation = false;
+  plain.laterPassRays = 1.0;
+  plain.bounces = 150;
+  Baked ref = bake(s, 4.0f, plain);
+  size_t checked = 0, dim = 0;
+  double worstOver = 0.0;
+  for (size_t pg = 0; pg < ref.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < ref.texels.pages[pg].texels.size(); ++i) {
+      if (!ref.texels.pages[pg].texels[i].valid()) continue;
+      const double want = ref.irradiance[pg][i].g, got = tail.irradiance[pg][i].g;
+      ASSERT_NEAR(got, want, 0.01 * want) << "texel " << i;
+      worstOver = std::max(worstOver, got / want - 1.0);
+      ++checked;
+      dim += want < 0.5 * kPi * Le / (1.0 - 0.9);
+    }
+  EXPECT_GT(dim, 300u) << "the dim box is there";
+  EXPECT_GT(checked, 2 * dim - 10);
+  RecordProperty("worst_overshoot_percent", std::to_string(100.0 * worstOver));
+  std::printf("worst overshoot over the plain series: %.3f %%, %zu passes, %s\n", 100.0 * worstOver,
+              tail.lighting.passes.size(), tail.lighting.notes.empty() ? "" : tail.lighting.notes.back().c_str());
+}
+
+TEST(Radiosity, ConvergingBounceBakeIsBitIdenticalWhateverTheThreadCount) {
+  Scene s = skyAndBoxScene();
+  RadiosityOptions ro = convergingOptions();
+  ro.interpolationPasses = 2;
+  ro.interpolationThreshold = 0.05f;
+  auto [a, c] = bakeOnThreads(s, 4.0f, ro, 1, 2);
+  EXPECT_TRUE(sameSh(a.lighting, c.lighting));
+  ASSERT_EQ(a.lighting.passes.size(), c.lighting.passes.size());
+  for (size_t k = 0; k < a.lighting.passes.size(); ++k) EXPECT_EQ(a.lighting.passes[k].rays, c.lighting.passes[k].rays);
+  EXPECT_GT(a.lighting.tail.series, 0u);
+}
+
+TEST(Radiosity, ConvergenceOptionsOffAreThePlainSeriesBitForBit) {
+  // Off (the struct's defaults) against explicitly off, and against a bake where only the
+  // convergence code runs with neutral values: same passes, same bytes.
+  Scene s = skyAndBoxScene();
+  RadiosityOptions ro;
+  ro.sampler = CaptureSampler::Hemisphere;
+  ro.cubeResolution = 8;
+  Baked plain = bake(s, 4.0f, ro);
+  ro.bounceExtrapolation = false;
+  ro.laterPassRays = 1.0;
+  Baked off = bake(s, 4.0f, ro);
+  EXPECT_TRUE(sameSh(plain.lighting, off.lighting));
+  ASSERT_EQ(plain.lighting.passes.size(), off.lighting.passes.size());
+  EXPECT_EQ(plain.lighting.rays, off.lighting.rays);
+  EXPECT_EQ(plain.lighting.tail.series, 0u);
+  ro.laterPassRays = 0.5;
+  Baked fewer = bake(s, 4.0f, ro);
+  EXPECT_LT(fewer.lighting.rays, plain.lighting.rays);
+  EXPECT_EQ(fewer.lighting.passes.front().rays, plain.lighting.passes.front().rays) << "pass 1 keeps its rays";
 }
 
 }  // namespace

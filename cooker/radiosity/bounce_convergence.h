@@ -1,0 +1,56 @@
+// Convergence of the bounces (docs/bake.md "Convergence of the bounces"): the passes are a
+// Neumann series whose increments, once the light has spread, shrink by a nearly constant
+// ratio r per pass. Two decisions on a series of pass energies, kept apart from the passes
+// so that they can be tested on their own:
+//   - the geometric tail Σ_{k>n} r^(k−n)·Δ_n = Δ_n·r/(1−r), with a bound on its error, where
+//     the ratio has settled — and no tail where it has not;
+//   - how many rays a pass that sees only reflected light needs, from its predicted energy.
+#pragma once
+
+#include <vector>
+
+namespace glim::cook {
+
+struct TailEstimate {
+  bool extrapolate = false;
+  double ratio = 0.0;        // r: the last ratio of successive increments
+  double tailFactor = 0.0;   // tail = tailFactor × the last increment (r/(1−r))
+  double boundFactor = 0.0;  // |error of the tail| ≤ boundFactor × the last increment
+  const char* why = "";      // why there is no tail ("" when there is one)
+};
+
+// Ratios closer than this are the same ratio for the rising and settling tests (the noise of
+// a pass's energy summed over an instance's texels is about this size).
+constexpr double kRatioNoise = 1e-3;
+// The least change of the ratio the bound allows for, when the last two ratios agree exactly.
+constexpr double kRatioFloor = 1e-4;
+// Tails are added only while the ratio moves by less than this per pass, and when the bound
+// leaves it below 1.
+constexpr double kMaxRatioChange = 0.05;
+// The ratio's own changes must shrink at least this fast (a geometric approach to the limit).
+constexpr double kMaxSettleRate = 0.75;
+// Increments of the series the estimate reads: the last four (three ratios).
+constexpr int kTailWindow = 4;
+
+// `increments`: one group's energy per bounce pass (pass 2 on; pass 1 holds the emitters
+// themselves and is not part of the geometric regime). The tail is extrapolated when the last
+// kTailWindow increments are positive, their three ratios below 1, not increasing (beyond
+// kRatioNoise), their changes settling (each change at most kMaxSettleRate of the one before,
+// or below kRatioNoise), the last change at most kMaxRatioChange, and r + D < 1 below.
+// The bound assumes that every later ratio lies within D of the last, D = the last change of
+// the ratio × max(1, q/(1−q)) (q = how fast the changes shrink: what a geometric approach to
+// the limit still moves), at least kRatioFloor: then the true tail lies within
+// Δ_n·D/((1−r)(1−r−D)) of Δ_n·r/(1−r).
+TailEstimate estimateTail(const std::vector<double>& increments);
+
+// Share of the first pass's rays for a pass that sees only reflected light:
+// laterPassRays × (the previous pass's energy / the brightest direct pass's energy) — the
+// pass carries at most the previous pass's energy, and its error scales with its energy —
+// clamped to [1/16, 1]. laterPassRays ≥ 1 = every pass as the first (the plain series).
+double laterPassShare(double laterPassRays, double previousEnergy, double directEnergy);
+
+// Hemisphere rows (3R² rays) or cube resolution for a pass with `share` of the first pass's
+// rays: round(first·√share), at least first/4 and 4 (or `first` when it is smaller).
+int laterPassResolution(int first, double share);
+
+}  // namespace glim::cook
