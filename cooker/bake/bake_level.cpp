@@ -227,6 +227,8 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     RadiosityOptions ro;
     ro.cubeResolution = st.cubeResolution;
     ro.autoEpsilon = st.autoEpsilon;
+    ro.bounceExtrapolation = st.bounceExtrapolation;
+    ro.laterPassRays = st.laterPassRays;
     ro.maxPasses = st.maxPasses;
     ro.jitter = st.jitter;
     ro.sampler = st.sampler;
@@ -247,6 +249,8 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
       report.sampler += ", interpolation " + std::to_string(st.interpolationPasses) + " (threshold " +
                         fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") + ")";
     if (st.adaptiveRays) report.sampler += ", adaptive rays (tolerance " + fmt(st.adaptiveTolerance) + ")";
+    if (st.laterPassRays < 1.0) report.sampler += ", later passes " + fmt(float(st.laterPassRays)) + " of the rays";
+    if (st.bounceExtrapolation) report.sampler += ", bounce tail";
     ro.bounces = st.bounces;
     ro.threads = st.threads;
     if (options.progress)

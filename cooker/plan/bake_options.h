@@ -54,6 +54,8 @@ struct BakeOptions {
   float adaptiveTolerance = -1.0f;     // --adaptive-tolerance T in [0, 1]; negative = 0.01
   int bounces = -1;            // -1 = auto
   double autoEpsilon = 0.0;    // --bounce-epsilon; 0 = from quality
+  std::optional<bool> bounceExtrapolation;  // --bounce-extrapolation on|off; unset = from quality
+  double laterPassRays = 0.0;  // --later-pass-rays F in (0, 1]; 0 = from quality
   float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
   int threads = 0;             // 0 = all cores
   int shadowMapResolution = 0; // 0 = from quality

@@ -15,9 +15,9 @@ namespace {
 // docs/bake.md "Quality presets" is this table in words; change both together.
 // Measured in docs/performance.md and docs/accuracy-vs-time.md.
 constexpr QualityPreset kPresets[] = {
-    {BakeQuality::Draft, 16, CaptureSampler::Hemisphere, 2, 0.05f, 1e-2, false, 4096},
-    {BakeQuality::Default, 32, CaptureSampler::Hemisphere, 2, 0.05f, 1e-3, false, 8192},
-    {BakeQuality::High, 64, CaptureSampler::Hemisphere, 2, 0.02f, 1e-4, true, 8192},
+    {BakeQuality::Draft, 16, CaptureSampler::Hemisphere, 2, 0.05f, 1e-2, false, 1.0, false, 4096},
+    {BakeQuality::Default, 32, CaptureSampler::Hemisphere, 2, 0.05f, 1e-3, false, 1.0, false, 8192},
+    {BakeQuality::High, 64, CaptureSampler::Hemisphere, 2, 0.02f, 1e-4, false, 1.0, true, 8192},
 };
 
 constexpr const char* kEffectNames[kEffectCount] = {
@@ -127,6 +127,8 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.adaptiveTolerance = o.adaptiveTolerance >= 0.0f ? o.adaptiveTolerance : 0.01f;
   s.bounces = o.bounces;
   s.autoEpsilon = o.autoEpsilon > 0.0 ? o.autoEpsilon : p.autoEpsilon;
+  s.bounceExtrapolation = o.bounceExtrapolation.value_or(p.bounceExtrapolation);
+  s.laterPassRays = o.laterPassRays > 0.0 ? o.laterPassRays : p.laterPassRays;
   s.jitter = p.jitter;
   s.texelsPerMeter = o.texelsPerMeter > 0.0f ? o.texelsPerMeter
                      : scene && scene->texelsPerMeter ? *scene->texelsPerMeter
@@ -416,6 +418,9 @@ std::string BakePlan::json(int indent) const {
       {"staticShadow", jsonString(s.staticShadowRays ? "rays" : "map")},
       {"probeSpacing", num(s.probeSpacing)},
   };
+  // Only when on, so that a plan without them is the same bytes as before they existed.
+  if (s.bounceExtrapolation) kv.insert(kv.begin() + 10, {"bounceExtrapolation", "true"});
+  if (s.laterPassRays < 1.0) kv.insert(kv.begin() + 10 + (s.bounceExtrapolation ? 1 : 0), {"laterPassRays", num(s.laterPassRays)});
   for (size_t i = 0; i < kv.size(); ++i)
     o += pad(2) + jsonString(kv[i].first) + ":" + sp + kv[i].second + (i + 1 < kv.size() ? "," : "") + nl;
   o += pad(1) + "}," + nl;

@@ -23,6 +23,8 @@ struct QualityPreset {
   int interpolationPasses;
   float interpolationThreshold;
   double autoEpsilon;          // --bounces auto: stop when a pass adds less than this share
+  bool bounceExtrapolation;    // the bounces' geometric tail (docs/bake.md "Convergence of the bounces")
+  double laterPassRays;        // share of pass 1's rays for reflected-light passes; 1 = equal rays
   bool jitter;                 // cube sampler and probes: jittered cube texels
   int shadowMapResolution;     // the sun's whole-level shadow map
 };
@@ -42,6 +44,8 @@ struct BakeSettings {
   float adaptiveTolerance = 0.01f;
   int bounces = -1;            // -1 = auto
   double autoEpsilon = 1e-3;
+  bool bounceExtrapolation = false;
+  double laterPassRays = 1.0;
   int maxPasses = 100;
   bool jitter = false;
   float texelsPerMeter = 4.0f;

@@ -175,6 +175,25 @@ std::vector<BakeOptionSpec> makeTable() {
                [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.autoEpsilon); },
                [](const O& o) { return numGiven(o.autoEpsilon, 0.0); },
                [](const S& s) { return num(s.autoEpsilon); }});
+  t.push_back({"bounce-extrapolation", OptionType::Choice, "on|off", 0, 0, false, "on|off",
+               "Add the bounces' geometric tail once the ratio of successive passes has settled, per instance "
+               "and colour channel; --bounces auto then stops when the tail's error bound and what the other "
+               "series would still add are below --bounce-epsilon (docs/bake.md \"Convergence of the bounces\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "on") o.bounceExtrapolation = true;
+                 else if (v == "off") o.bounceExtrapolation = false;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.bounceExtrapolation ? (*o.bounceExtrapolation ? "on" : "off") : ""; },
+               [](const S& s) -> std::string { return s.bounceExtrapolation ? "on" : "off"; }});
+  t.push_back({"later-pass-rays", OptionType::Number, "F", 0, 1, true, "",
+               "Passes that see only reflected light (pass 2 without a sun, pass 3 on) trace F x the first "
+               "pass's rays x their predicted energy relative to the brightest direct pass, at least 1/16 of "
+               "them (1: every pass traces as many as the first).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.laterPassRays); },
+               [](const O& o) { return numGiven(o.laterPassRays, 0.0); },
+               [](const S& s) { return num(s.laterPassRays); }});
   t.push_back({"texels-per-meter", OptionType::Number, "T", 0, 1e4, true, "",
                "Lightmap density; unset: the scene's extras.glim.texelsPerMeter, else 4.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
