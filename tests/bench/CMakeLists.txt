@@ -9,3 +9,8 @@ endif()
 glim_add_executable(bench_gazebo bench_gazebo.cpp)
 target_link_libraries(bench_gazebo PRIVATE glim_radiosity glim_texels glim_atlas glim_capture glim_import)
 target_compile_definitions(bench_gazebo PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
+
+# Convergence of the bounces in a closed white room: plain series against tail + fewer later rays.
+glim_add_executable(bench_bright_room bench_bright_room.cpp)
+target_link_libraries(bench_bright_room PRIVATE glim_radiosity glim_texels glim_atlas glim_capture glim_import)
+target_include_directories(bench_bright_room PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../radiosity)

@@ -484,3 +484,30 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
 }
 
 }  // namespace
+
+TEST(OptionTable, BounceConvergenceIsOffInEveryPresetAndInThePlanOnlyWhenOn) {
+  for (BakeQuality q : {BakeQuality::Draft, BakeQuality::Default, BakeQuality::High}) {
+    BakeOptions o;
+    o.quality = q;
+    const BakeSettings s = resolveSettings(o);
+    EXPECT_FALSE(s.bounceExtrapolation);
+    EXPECT_EQ(s.laterPassRays, 1.0);
+    BakePlan plan;
+    plan.settings = s;
+    EXPECT_EQ(plan.json().find("bounceExtrapolation"), std::string::npos) << "off: the plan keeps its bytes";
+    EXPECT_EQ(plan.json().find("laterPassRays"), std::string::npos);
+  }
+  BakeOptions o;
+  EXPECT_FALSE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "0").ok());
+  EXPECT_FALSE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "1.5").ok());
+  EXPECT_FALSE(applyBakeOption(o, *findBakeOption("bounce-extrapolation"), "yes").ok());
+  ASSERT_TRUE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "0.25").ok());
+  ASSERT_TRUE(applyBakeOption(o, *findBakeOption("bounce-extrapolation"), "on").ok());
+  BakePlan plan;
+  plan.settings = resolveSettings(o);
+  EXPECT_TRUE(plan.settings.bounceExtrapolation);
+  EXPECT_EQ(plan.settings.laterPassRays, 0.25);
+  EXPECT_NE(plan.json().find("\"bounceExtrapolation\": true"), std::string::npos);
+  EXPECT_NE(plan.json().find("\"laterPassRays\": 0.25"), std::string::npos);
+  EXPECT_NE(bakeOptionsHelp().find("--later-pass-rays F"), std::string::npos);
+}
