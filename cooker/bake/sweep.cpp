@@ -23,7 +23,7 @@ namespace glim::cook {
 namespace {
 
 constexpr char kMagic[8] = {'G', 'L', 'I', 'M', 'S', 'W', 'R', 'F'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: covered texels only
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 float luma(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
@@ -203,7 +203,10 @@ Result<ReferenceBake> bakeReference(const Scene& scene, const BakeOptions& optio
     auto lit = [&](size_t i) { return d.distanceField->pages[pg][i] >= uint8_t(128); };
     for (size_t i = 0; i < page.texels.size(); ++i) {
       const LightmapTexel& t = page.texels[i];
-      if (!t.valid()) continue;
+      // Covered texels only: their surface point is the texel's centre, so a setting with the
+      // same atlas is compared texel for texel. A conservative texel's point is the nearest one
+      // on its triangle, off its centre: looking it up would measure the lookup, not the bake.
+      if (t.state != TexelState::Covered) continue;
       ReferenceBake::Texel r;
       r.instance = t.instance;
       r.uv1 = texelUv1(scene, t);

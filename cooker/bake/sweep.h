@@ -2,7 +2,7 @@
 // bake every combination of the varied options, time each, and measure its error against a
 // reference bake far above `high` (cached in the sweep's directory). Metrics:
 //   rmse, max    irradiance luma of the float solution (or, with encoding=8bit, the decoded
-//                level) at every valid reference texel, looked up through the setting's own
+//                level) at every covered reference texel (its centre on the surface), looked up through the setting's own
 //                atlas at the same surface point (instance + lightmap UV), RMS and largest
 //                difference relative to the reference's mean;
 //   shadow_edge  texels of the static shadow classified lit/shadowed differently from the

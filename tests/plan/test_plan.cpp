@@ -427,8 +427,13 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   addDynamic(s, {2, 0, 2});
   SweepOptions so;
   so.base = fast();
+  // The reference's own settings but for the cube resolution: its row must come out exact.
+  so.base.quality = BakeQuality::High;
   so.base.bounces = -1;
-  so.knobs = {{"cube-res", {"2", "4", "8"}}};
+  so.base.autoEpsilon = 1e-5;
+  so.base.interpolationPasses = 0;
+  so.base.staticShadowRays = true;
+  so.knobs = {{"cube-res", {"2", "4", "8", "24"}}};
   so.outDir = testing::TempDir() + "/sweep_tiny";
   std::filesystem::remove_all(so.outDir);
   so.referenceCubeRes = 24;
@@ -437,15 +442,17 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   so.progress = [&](const std::string& l) { progress.push_back(l); };
   auto r = runSweep(s, so);
   ASSERT_TRUE(r.ok()) << r.message();
-  ASSERT_EQ(r->rows.size(), 4u);
+  ASSERT_EQ(r->rows.size(), 5u);
   EXPECT_TRUE(r->rows[0].reference);
   EXPECT_FALSE(r->referenceReused);
-  EXPECT_EQ(progress.size(), 2u + 3u) << "a line for the reference bake and its result, one per setting";
+  EXPECT_EQ(progress.size(), 2u + 4u) << "a line for the reference bake and its result, one per setting";
   const double e2 = sweepMetric(r->rows[1], "rmse"), e4 = sweepMetric(r->rows[2], "rmse"), e8 = sweepMetric(r->rows[3], "rmse");
   EXPECT_GT(e2, e4);
   EXPECT_GT(e4, e8);
   EXPECT_GT(e8, 0.0);
-  for (size_t i = 1; i < 4; ++i) {
+  EXPECT_LT(sweepMetric(r->rows[4], "rmse"), 1e-4) << "the reference's own settings, compared texel for texel";
+  EXPECT_LT(sweepMetric(r->rows[4], "max"), 1e-3);
+  for (size_t i = 1; i < 5; ++i) {
     EXPECT_GT(r->rows[i].seconds, 0.0);
     EXPECT_GE(sweepMetric(r->rows[i], "max"), sweepMetric(r->rows[i], "rmse"));
     EXPECT_FALSE(std::isnan(sweepMetric(r->rows[i], "probe_rmse")));
@@ -454,7 +461,7 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   const std::string csv = slurp(so.outDir + "/sweep.csv");
   size_t lines = 0;
   for (char c : csv) lines += c == '\n';
-  EXPECT_EQ(lines, 1u + 4u) << csv;
+  EXPECT_EQ(lines, 1u + 5u) << csv;
   EXPECT_NE(csv.find("seconds"), std::string::npos);
   EXPECT_NE(csv.find("rmse"), std::string::npos);
   xmlDocPtr doc = xmlReadFile((so.outDir + "/sweep.svg").c_str(), nullptr, XML_PARSE_NONET);
