@@ -13,7 +13,7 @@ namespace {
 
 std::string num(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
+  std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
 
@@ -91,7 +91,8 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                nullptr});
   t.push_back({"quality", OptionType::Choice, "draft|default|high", 0, 0, false, "draft|default|high",
-               "The preset every unset option below takes its value from (docs/bake.md \"Quality presets\").",
+               "The preset every unset option below takes its value from (docs/bake.md \"Quality presets\"). "
+               "Default: default.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
                  if (v == "draft") o.quality = BakeQuality::Draft;
                  else if (v == "default") o.quality = BakeQuality::Default;
@@ -100,7 +101,7 @@ std::vector<BakeOptionSpec> makeTable() {
                  return {};
                },
                [](const O& o) -> std::string { return qualityName(o.quality); },
-               [](const S& s) -> std::string { return qualityName(s.quality); }});
+               nullptr});
   t.push_back({"cube-res", OptionType::Int, "N", 1, 512, false, "",
                "Capture resolution: texels per cube face edge of the probes' captures, and the hemisphere "
                "sampler's rows (3N^2 rays per lightmap texel).",
