@@ -16,6 +16,7 @@
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/target_profile.h"
+#include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
 #include "cooker/pack/write_level_file.h"
 
@@ -137,6 +138,14 @@ int runBake(int argc, char** argv) {
     return 2;
   }
   for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  {
+    std::vector<std::string> lightWarnings;
+    if (Status st = cook::applyLightOverrides(*scene, options, lightWarnings); !st) {
+      std::fprintf(stderr, "glimcook %s: %s\n", "bake", st.message().c_str());
+      return 2;
+    }
+    for (const auto& w : lightWarnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook bake: %s\n", plan.message().c_str());

@@ -11,6 +11,7 @@
 #include "cooker/bake/sweep.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -98,6 +99,14 @@ int runSweep(int argc, char** argv) {
   if (!scene) {
     std::fprintf(stderr, "glimcook sweep: %s\n", scene.message().c_str());
     return 2;
+  }
+  {
+    std::vector<std::string> lightWarnings;
+    if (Status st = cook::applyLightOverrides(*scene, so.base, lightWarnings); !st) {
+      std::fprintf(stderr, "glimcook sweep: %s\n", st.message().c_str());
+      return 2;
+    }
+    for (const auto& w : lightWarnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   }
   auto key = cook::sceneContentKey(scenePath);
   if (!key) {

@@ -145,6 +145,7 @@ struct Sky {
   glm::vec3 horizon{0.0f};
   glm::vec3 ground{0.0f};
   std::string image;          // Image: path as resolved against the glTF's folder
+  std::string source;         // "" = the file's extras.glim.sky; else where it came from ("--sky ...")
   float scale = 1.0f;
   // Equirectangular image decoded to linear float RGB, when type == Image.
   int imageWidth = 0;

@@ -62,6 +62,8 @@ struct BakeOptions {
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
   float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m
   std::array<EffectMode, kEffectCount> effects{};  // --effect NAME=on|off
+  std::string sky;             // --sky R,G,B | FILE: replaces the scene's sky ("" = the scene's)
+  std::string sun;             // --sun AZIMUTH,ELEVATION[,R,G,B]: replaces the scene's sun
   std::string dumpDir;         // "" = no dump
   // Called with a stage name and its progress in [0, 1]; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;

@@ -146,6 +146,8 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   if (Status st = validateBakeOptions(options); !st) return makeError(name + ": " + st.message());
   BakePlan plan;
   plan.settings = resolveSettings(options, &scene);
+  plan.sky = scene.sky.source;
+  plan.sun = options.sun.empty() ? "" : "--sun " + options.sun;
   for (size_t i = 0; i < kEffectCount; ++i) plan.effects[i].effect = Effect(i);
 
   auto mode = [&](Effect e) { return options.effect(e); };
@@ -251,7 +253,9 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   // Pass 1: what emits.
   {
     std::vector<std::string> what;
-    if (scene.sky.type != SkyType::None) what.push_back(std::string("the sky (") + skyTypeName(scene.sky.type) + ")");
+    if (scene.sky.type != SkyType::None)
+      what.push_back(std::string("the sky (") + skyTypeName(scene.sky.type) +
+                     (scene.sky.source.empty() ? std::string() : ", " + scene.sky.source) + ")");
     if (plan.emissiveMaterials) what.push_back(count(plan.emissiveMaterials, "emissive material", "emissive materials"));
     if (!scene.shapeLights.empty()) what.push_back(count(scene.shapeLights.size(), "light shape", "light shapes"));
     std::string list;
@@ -422,6 +426,8 @@ std::string BakePlan::json(int indent) const {
       {"staticShadow", jsonString(s.staticShadowRays ? "rays" : "map")},
       {"probeSpacing", num(s.probeSpacing)},
   };
+  if (!sky.empty()) kv.emplace_back("sky", jsonString(sky));
+  if (!sun.empty()) kv.emplace_back("sun", jsonString(sun));
   // Only when on, so that a plan without them is the same bytes as before they existed.
   if (s.bounceExtrapolation) kv.insert(kv.begin() + 10, {"bounceExtrapolation", "true"});
   if (s.laterPassRays < 1.0) kv.insert(kv.begin() + 10 + (s.bounceExtrapolation ? 1 : 0), {"laterPassRays", num(s.laterPassRays)});

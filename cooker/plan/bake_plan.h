@@ -78,6 +78,7 @@ struct BakePlan {
   float meanAlbedo = 0.0f;      // area-weighted luma of the lightmapped surfaces' base colour
   size_t emissiveMaterials = 0, metallicMaterials = 0, skinMaterials = 0;
   size_t dynamicInstances = 0, lightmappedInstances = 0, probeLitInstances = 0;
+  std::string sky, sun;         // where the sky / sun came from when not the file ("--sky ...", the default sky)
 
   const EffectDecision& operator[](Effect e) const { return effects[size_t(e)]; }
   EffectDecision& operator[](Effect e) { return effects[size_t(e)]; }

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "cooker/pack/target_profile.h"
+#include "cooker/plan/light_overrides.h"
 
 namespace glim::cook {
 
@@ -233,6 +234,28 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) { return numGiven(o.probeSpacing, 0.0f); },
                [](const S& s) { return num(s.probeSpacing); }});
+  t.push_back({"sky", OptionType::Text, "R,G,B|FILE", 0, 0, false, "",
+               "Replace the scene's sky: a constant linear radiance, or an equirectangular HDR/EXR image (read "
+               "with OpenImageIO) for the bake, the probes and the prefiltered sky. A scene with no light at all "
+               "gets a constant 0.5 sky and a warning.",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 if (std::string why = checkSkyOption(v); !why.empty()) return makeError(why);
+                 o.sky = v;
+                 return {};
+               },
+               [](const O& o) { return o.sky; },
+               nullptr});
+  t.push_back({"sun", OptionType::Text, "AZIMUTH,ELEVATION[,R,G,B]", 0, 0, false, "",
+               "Replace the scene's directional light: azimuth in degrees from north (-Z) towards east (+X), "
+               "elevation above the horizon in [0, 90], and a linear irradiance per channel (default the sample "
+               "level's sun, 12 x (1, 0.93, 0.82)).",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 if (std::string why = checkSunOption(v); !why.empty()) return makeError(why);
+                 o.sun = v;
+                 return {};
+               },
+               [](const O& o) { return o.sun; },
+               nullptr});
   t.push_back({"effect", OptionType::List, "NAME=auto|on|off", 0, 0, false, "",
                "Force an effect on or off whatever the scene calls for (repeatable). NAME: emissive-pass, "
                "direct-light, bounces, lightmap, static-shadow, probes, skin, environment.",
