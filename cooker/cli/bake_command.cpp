@@ -16,7 +16,6 @@
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/target_profile.h"
-#include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
 #include "cooker/pack/write_level_file.h"
 
@@ -132,20 +131,8 @@ int runBake(int argc, char** argv) {
   if (targets.empty()) targets.push_back(options.pack.target);
   const bool manyTargets = targets.size() > 1;
 
-  auto scene = cook::importScene(scenePath);
-  if (!scene) {
-    std::fprintf(stderr, "glimcook bake: %s\n", scene.message().c_str());
-    return 2;
-  }
-  for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  {
-    std::vector<std::string> lightWarnings;
-    if (Status st = cook::applyLightOverrides(*scene, options, lightWarnings); !st) {
-      std::fprintf(stderr, "glimcook %s: %s\n", "bake", st.message().c_str());
-      return 2;
-    }
-    for (const auto& w : lightWarnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  auto scene = importForBake("bake", scenePath, options);
+  if (!scene) return 2;
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook bake: %s\n", plan.message().c_str());

@@ -8,7 +8,6 @@
 #include "cooker/bake/estimate.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
-#include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -59,20 +58,8 @@ int runPlan(int argc, char** argv) {
     }
   }
   if (scenePath.empty()) return usage("no scene given");
-  auto scene = cook::importScene(scenePath);
-  if (!scene) {
-    std::fprintf(stderr, "glimcook plan: %s\n", scene.message().c_str());
-    return 2;
-  }
-  for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  {
-    std::vector<std::string> lightWarnings;
-    if (Status st = cook::applyLightOverrides(*scene, options, lightWarnings); !st) {
-      std::fprintf(stderr, "glimcook %s: %s\n", "plan", st.message().c_str());
-      return 2;
-    }
-    for (const auto& w : lightWarnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  auto scene = importForBake("plan", scenePath, options);
+  if (!scene) return 2;
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook plan: %s\n", plan.message().c_str());

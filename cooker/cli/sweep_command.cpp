@@ -11,7 +11,6 @@
 #include "cooker/bake/sweep.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
-#include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -95,19 +94,8 @@ int runSweep(int argc, char** argv) {
   if (so.knobs.empty()) return usage("nothing to vary (--vary KNOB=V1,V2,...)");
   if (reference != "high") so.referenceFile = reference;
 
-  auto scene = cook::importScene(scenePath);
-  if (!scene) {
-    std::fprintf(stderr, "glimcook sweep: %s\n", scene.message().c_str());
-    return 2;
-  }
-  {
-    std::vector<std::string> lightWarnings;
-    if (Status st = cook::applyLightOverrides(*scene, so.base, lightWarnings); !st) {
-      std::fprintf(stderr, "glimcook sweep: %s\n", st.message().c_str());
-      return 2;
-    }
-    for (const auto& w : lightWarnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  auto scene = importForBake("sweep", scenePath, so.base);
+  if (!scene) return 2;
   auto key = cook::sceneContentKey(scenePath);
   if (!key) {
     std::fprintf(stderr, "glimcook sweep: %s\n", key.message().c_str());
