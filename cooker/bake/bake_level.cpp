@@ -253,6 +253,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     if (st.bounceExtrapolation) report.sampler += ", bounce tail";
     ro.bounces = st.bounces;
     ro.threads = st.threads;
+    ro.seed = st.seed;
     if (options.progress)
       ro.progress = [&](int pass, size_t done, size_t all) {
         options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
@@ -323,6 +324,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     po.cubeResolution = st.cubeResolution;
     po.jitter = st.jitter;
     po.threads = st.threads;
+    po.seed = st.seed;
     po.placement.defaultSpacing = st.probeSpacing;
     po.placement.spacingOverride = options.probeSpacing;
     po.placement.everythingProbeLit = options.effect(Effect::Lightmap) == EffectMode::Off;

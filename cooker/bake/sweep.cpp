@@ -183,6 +183,9 @@ BakeOptions referenceOptions(const BakeOptions& base, int cubeRes) {
   o.adaptiveRays = false;
   if (o.bounces < 0) o.autoEpsilon = 1e-5;  // an explicit bounce count (--bounces 0: sky visibility) is kept
   o.staticShadowRays = true;
+  // Its own sample patterns: a setting at the reference's resolution must not share its rays
+  // (the same noise would cancel in the difference).
+  o.seed = base.seed + 1000003u;
   o.dumpDir.clear();
   o.targets.clear();
   return o;

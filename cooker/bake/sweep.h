@@ -53,8 +53,8 @@ struct ReferenceBake {
 };
 
 // The options of the reference bake: `base` at high quality with cube-res `cubeRes`, every
-// texel captured, bounces auto to 1e-5 (unless `base` gives a bounce count: that is kept)
-// and the static shadow's DF from rays.
+// texel captured, bounces auto to 1e-5 (unless `base` gives a bounce count: that is kept),
+// the static shadow's DF from rays, and a seed of its own (independent noise).
 BakeOptions referenceOptions(const BakeOptions& base, int cubeRes);
 Result<ReferenceBake> bakeReference(const Scene& scene, const BakeOptions& referenceOptions, const std::string& key);
 Status saveReference(const ReferenceBake& ref, const std::string& path);

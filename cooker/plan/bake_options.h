@@ -58,6 +58,7 @@ struct BakeOptions {
   double laterPassRays = 0.0;  // --later-pass-rays F in (0, 1]; 0 = from quality
   float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
   int threads = 0;             // 0 = all cores
+  uint32_t seed = 1;           // --seed: the captures' sample patterns (the output depends on it, not on threads)
   int shadowMapResolution = 0; // 0 = from quality
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
   float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m

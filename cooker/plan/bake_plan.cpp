@@ -137,6 +137,7 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.staticShadowRays = o.staticShadowRays;
   s.probeSpacing = o.probeSpacing > 0.0f ? o.probeSpacing : 2.0f;
   s.probeSpacingForced = o.probeSpacing > 0.0f;
+  s.seed = o.seed;
   s.threads = o.threads;
   return s;
 }
@@ -426,6 +427,7 @@ std::string BakePlan::json(int indent) const {
       {"staticShadow", jsonString(s.staticShadowRays ? "rays" : "map")},
       {"probeSpacing", num(s.probeSpacing)},
   };
+  if (s.seed != 1) kv.emplace_back("seed", std::to_string(s.seed));
   if (!sky.empty()) kv.emplace_back("sky", jsonString(sky));
   if (!sun.empty()) kv.emplace_back("sun", jsonString(sun));
   // Only when on, so that a plan without them is the same bytes as before they existed.

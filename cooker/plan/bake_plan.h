@@ -52,7 +52,8 @@ struct BakeSettings {
   int shadowMapResolution = 8192;
   bool staticShadowRays = false;
   float probeSpacing = 2.0f;
-  bool probeSpacingForced = false;  // --probe-spacing given: it also replaces the scene's volumes' spacing
+  bool probeSpacingForced = false;
+  uint32_t seed = 1;  // --probe-spacing given: it also replaces the scene's volumes' spacing
   int threads = 0;
 };
 

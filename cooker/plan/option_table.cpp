@@ -281,6 +281,17 @@ std::vector<BakeOptionSpec> makeTable() {
                  return s;
                },
                nullptr});
+  t.push_back({"seed", OptionType::Int, "N", 1, 2147483647, false, "",
+               "Seed of the captures' sample patterns (hemisphere jitter, cube jitter): another seed gives "
+               "independent noise, the same seed the same bytes.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 int x = 0;
+                 if (Status s = checkInt(sp, v, x); !s) return s;
+                 o.seed = uint32_t(x);
+                 return {};
+               },
+               [](const O& o) { return o.seed == 1 ? std::string() : std::to_string(o.seed); },
+               [](const S& s) { return std::to_string(s.seed); }});
   t.push_back({"threads", OptionType::Int, "N", 1, 4096, false, "",
                "Worker threads; unset: all cores. The output does not depend on it.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.threads); },

@@ -450,8 +450,8 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   EXPECT_GT(e2, e4);
   EXPECT_GT(e4, e8);
   EXPECT_GT(e8, 0.0);
-  EXPECT_LT(sweepMetric(r->rows[4], "rmse"), 1e-4) << "the reference's own settings, compared texel for texel";
-  EXPECT_LT(sweepMetric(r->rows[4], "max"), 1e-3);
+  EXPECT_LT(sweepMetric(r->rows[4], "rmse"), e8) << "the reference's resolution, with independent noise";
+  EXPECT_GT(sweepMetric(r->rows[4], "rmse"), 0.0) << "the reference has a seed of its own";
   for (size_t i = 1; i < 5; ++i) {
     EXPECT_GT(r->rows[i].seconds, 0.0);
     EXPECT_GE(sweepMetric(r->rows[i], "max"), sweepMetric(r->rows[i], "rmse"));
@@ -472,6 +472,18 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   ASSERT_TRUE(again.ok());
   EXPECT_TRUE(again->referenceReused);
   EXPECT_EQ(sweepMetric(again->rows[3], "rmse"), e8) << "same input, same bytes, same error";
+  // The reference's own settings and seed, compared texel for texel: exact.
+  {
+    SweepOptions same = so;
+    same.base.cubeResolution = 24;
+    same.knobs = {{"seed", {std::to_string(so.base.seed + 1000003u)}}};
+    auto exact = runSweep(s, same);
+    ASSERT_TRUE(exact.ok()) << exact.message();
+    ASSERT_EQ(exact->rows.size(), 2u);
+    EXPECT_TRUE(exact->referenceReused);
+    EXPECT_LT(sweepMetric(exact->rows[1], "rmse"), 1e-4);
+    EXPECT_LT(sweepMetric(exact->rows[1], "max"), 1e-3);
+  }
   // A corrupted cache is refused by name when given as the reference.
   std::string bytes = slurp(so.outDir + "/reference.bin");
   bytes[bytes.size() / 2] ^= 0x5a;
