@@ -10,6 +10,7 @@
 #include "cooker/capture/embree_capture.h"
 #include "cooker/pack/target_profile.h"
 #include "cooker/probes/probe_grid.h"
+#include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/radiosity.h"
 #include "cooker/texels/texels.h"
 
@@ -125,7 +126,24 @@ Result<BakeEstimate> estimateBake(const Scene& scene, const BakePlan& plan, form
                std::pow(q, bounces) * (1.0 - q) / (1.0 - std::pow(q, bounces + 1)) >= st.autoEpsilon)
           ++bounces;
       }
-      for (int b = 0; b < bounces; ++b) e.raysPerPass.push_back(passRays);
+      // --later-pass-rays: a pass that sees only reflected light (pass 2 without direct light,
+      // pass 3 on) traces its share of pass 1's rays, the share following the previous pass's
+      // energy relative to the brightest direct pass (predicted here as bounceRatio^k), as the
+      // radiosity does (laterPassShare, laterPassResolution).
+      const int rows = st.sampler == CaptureSampler::Hemisphere
+                           ? std::max(1, int(std::lround(std::sqrt(double(st.raysPerPoint) / 3.0))))
+                           : st.cubeResolution;
+      double energy = 1.0;  // of the previous pass, relative to the brightest direct pass
+      for (int b = 0; b < bounces; ++b) {
+        const bool reflectedOnly = b >= 1 || !plan.on(Effect::DirectLight);
+        uint64_t rays = passRays;
+        if (reflectedOnly && st.laterPassRays < 1.0) {
+          const int r = laterPassResolution(rows, laterPassShare(st.laterPassRays, energy, 1.0));
+          rays = uint64_t(double(passRays) * double(r * r) / double(rows * rows));
+        }
+        e.raysPerPass.push_back(rays);
+        energy *= std::max(e.bounceRatio, 1e-6);
+      }
     }
   }
   e.passes = int(e.raysPerPass.size());

@@ -15,9 +15,12 @@ namespace {
 // docs/bake.md "Quality presets" is this table in words; change both together.
 // Measured in docs/performance.md and docs/accuracy-vs-time.md.
 constexpr QualityPreset kPresets[] = {
-    {BakeQuality::Draft, 16, CaptureSampler::Hemisphere, 2, 0.05f, 1e-2, false, 1.0, false, 4096},
-    {BakeQuality::Default, 32, CaptureSampler::Hemisphere, 2, 0.05f, 1e-3, false, 1.0, false, 8192},
-    {BakeQuality::High, 64, CaptureSampler::Hemisphere, 2, 0.02f, 1e-4, false, 1.0, true, 8192},
+    // docs/accuracy-vs-time.md "The presets": draft and default trace a quarter of the rays in the
+    // reflected-light passes and extrapolate the bounces' tail (same error as the old draft in 49 %
+    // of the rays; the old default's error +5 % in 35 %); high keeps every ray.
+    {BakeQuality::Draft, 16, CaptureSampler::Hemisphere, 2, 0.05f, 1e-3, true, 0.25, false, 4096},
+    {BakeQuality::Default, 32, CaptureSampler::Hemisphere, 2, 0.05f, 1e-3, true, 0.25, false, 8192},
+    {BakeQuality::High, 64, CaptureSampler::Hemisphere, 2, 0.02f, 1e-4, true, 1.0, true, 8192},
 };
 
 constexpr const char* kEffectNames[kEffectCount] = {

@@ -70,7 +70,11 @@ TEST(Bake, ProducesLightmapPagesAndLightmappedInstances) {
   EXPECT_EQ(dynamic, 1u);
   EXPECT_EQ(report.passes.size(), 3u);  // emitters + 2 bounces
   EXPECT_GT(report.validTexels, 100u);
-  EXPECT_GT(report.rays, report.passes[0].rays * 3) << "lightmap passes plus the probes";
+  uint64_t passRays = 0;
+  for (const PassReport& p : report.passes) passRays += p.rays;
+  EXPECT_GT(report.rays, passRays) << "lightmap passes plus the probes";
+  // The default preset traces fewer rays in the reflected-light pass (pass 3 here; pass 2 carries the sun).
+  EXPECT_LT(report.passes[2].rays, report.passes[0].rays);
   // The dynamic object calls for an irradiance volume around it.
   ASSERT_FALSE(level->probeGrids.empty());
   EXPECT_TRUE(level->meta.bakedEffects & format::kBakedProbes);

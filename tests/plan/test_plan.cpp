@@ -504,15 +504,22 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
 
 }  // namespace
 
-TEST(OptionTable, BounceConvergenceIsOffInEveryPresetAndInThePlanOnlyWhenOn) {
+TEST(OptionTable, BounceConvergenceFollowsThePresetTableAndThePlanNamesItOnlyWhenOn) {
+  // The presets re-chosen from the sweeps (docs/accuracy-vs-time.md): tail and a quarter of the
+  // later passes' rays at draft and default, the tail with every ray at high.
+  const double share[] = {0.25, 0.25, 1.0};
+  int i = 0;
   for (BakeQuality q : {BakeQuality::Draft, BakeQuality::Default, BakeQuality::High}) {
     BakeOptions o;
     o.quality = q;
     const BakeSettings s = resolveSettings(o);
-    EXPECT_FALSE(s.bounceExtrapolation);
-    EXPECT_EQ(s.laterPassRays, 1.0);
+    EXPECT_TRUE(s.bounceExtrapolation);
+    EXPECT_EQ(s.laterPassRays, share[i++]);
+    // Forced off: the plan keeps the bytes it had before the options existed.
+    o.bounceExtrapolation = false;
+    o.laterPassRays = 1.0;
     BakePlan plan;
-    plan.settings = s;
+    plan.settings = resolveSettings(o);
     EXPECT_EQ(plan.json().find("bounceExtrapolation"), std::string::npos) << "off: the plan keeps its bytes";
     EXPECT_EQ(plan.json().find("laterPassRays"), std::string::npos);
   }
@@ -520,6 +527,7 @@ TEST(OptionTable, BounceConvergenceIsOffInEveryPresetAndInThePlanOnlyWhenOn) {
   EXPECT_FALSE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "0").ok());
   EXPECT_FALSE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "1.5").ok());
   EXPECT_FALSE(applyBakeOption(o, *findBakeOption("bounce-extrapolation"), "yes").ok());
+  o.quality = BakeQuality::High;
   ASSERT_TRUE(applyBakeOption(o, *findBakeOption("later-pass-rays"), "0.25").ok());
   ASSERT_TRUE(applyBakeOption(o, *findBakeOption("bounce-extrapolation"), "on").ok());
   BakePlan plan;
