@@ -15,6 +15,7 @@ struct Chart {
   int instance = -1;
   double worldArea = 0.0;
   double uvArea = 0.0;
+  double objectArea = 0.0;
   glm::dvec2 uvMin{0.0}, uvMax{0.0};
   int width = 0, height = 0;  // inner, texels
   float density = 0.0f;
@@ -34,6 +35,8 @@ Chart measure(const Scene& scene, int instanceIndex) {
       glm::dvec3 b(m * glm::dvec4(glm::dvec3(p.positions[i1]), 1.0));
       glm::dvec3 d(m * glm::dvec4(glm::dvec3(p.positions[i2]), 1.0));
       c.worldArea += 0.5 * glm::length(glm::cross(b - a, d - a));
+      const glm::dvec3 o0(p.positions[i0]), o1(p.positions[i1]), o2(p.positions[i2]);
+      c.objectArea += 0.5 * glm::length(glm::cross(o1 - o0, o2 - o0));
       glm::dvec2 u0(p.uv1[i0]), u1(p.uv1[i1]), u2(p.uv1[i2]);
       glm::dvec2 e1 = u1 - u0, e2 = u2 - u0;
       c.uvArea += 0.5 * std::fabs(e1.x * e2.y - e1.y * e2.x);
@@ -120,6 +123,17 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
     }
     double k = options.texelsPerMeter * std::sqrt(c.worldArea / c.uvArea);  // texels per UV unit
     glm::dvec2 extent = (c.uvMax - c.uvMin) * k;
+    const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+    if (mesh.lightmapGrid && mesh.lightmapGrid->texelsPerUnit > 0.0f && c.objectArea > 0.0) {
+      // Generated UVs: the layout's [0, 1]² scaled by this instance's density against the
+      // layout's, exactly width × height texels where they agree (docs/bake.md "Unwrap").
+      const LightmapGrid& g = *mesh.lightmapGrid;
+      const double r = options.texelsPerMeter * std::sqrt(c.worldArea / c.objectArea) / double(g.texelsPerUnit);
+      c.uvMin = glm::dvec2(0.0);
+      c.uvMax = glm::dvec2(1.0);
+      extent = glm::dvec2(g.width, g.height) * r;
+      if (std::fabs(r - 1.0) < 1e-4) extent = glm::dvec2(g.width, g.height);
+    }
     double shrink = 1.0;
     if (std::max(extent.x, extent.y) > maxInner) {
       shrink = maxInner / std::max(extent.x, extent.y);

@@ -40,10 +40,21 @@ struct Primitive {
   size_t triangleCount() const { return indices.size() / 3; }
 };
 
+// The texel layout of generated lightmap UVs (cooker/unwrap): uv1 = layout texel /
+// (width, height). At texelsPerUnit (texels per object-space unit) an instance's atlas
+// rectangle is exactly width × height, so chart texels and padding stay whole texels.
+struct LightmapGrid {
+  int width = 0, height = 0;
+  float texelsPerUnit = 0.0f;
+};
+
 // One glTF mesh, stored once however many nodes use it.
 struct Mesh {
   std::string name;
   std::vector<Primitive> primitives;
+  std::optional<bool> unwrap;    // extras.glim.unwrap: generate lightmap UVs (true) or never (false)
+  std::optional<bool> lightmap;  // extras.glim.lightmap: lightmapped (true) or probe-lit (false)
+  std::optional<LightmapGrid> lightmapGrid;  // set when the uv1 were generated
   bool hasLightmapUV() const {
     for (const auto& p : primitives) if (!p.hasLightmapUV()) return false;
     return !primitives.empty();
@@ -105,9 +116,13 @@ struct Instance {
   int mesh = -1;         // index into Scene::meshes
   glm::mat4 transform{1.0f};  // object -> world
   bool dynamic = false;  // extras.glim.dynamic
+  std::optional<bool> lightmap;  // extras.glim.lightmap on the node (wins over the mesh's)
   // Static and every primitive has TEXCOORD_1: baked into the lightmap.
   // Static without it: lit like a dynamic object, by the probes.
+  // prepareLightmaps (cooker/plan/lightmap_policy.h) re-decides it by the lightmap
+  // policy, generating UVs where asked, and says why in lightmapReason.
   bool lightmapped = false;
+  std::string lightmapReason;  // "" until prepareLightmaps has run
 };
 
 // KHR_lights_punctual. Directional = the runtime sun; point/spot = static lights.

@@ -1,0 +1,2 @@
+glim_add_test(test_unwrap test_unwrap.cpp)
+target_link_libraries(test_unwrap PRIVATE glim_unwrap glim_atlas)
