@@ -16,6 +16,7 @@
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/target_profile.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 #include "cooker/pack/write_level_file.h"
 
@@ -137,6 +138,16 @@ int runBake(int argc, char** argv) {
     return 2;
   }
   for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  auto prepared = cook::prepareLightmaps(*scene, options);
+  if (!prepared) {
+    std::fprintf(stderr, "glimcook bake: %s\n", prepared.message().c_str());
+    return 1;
+  }
+  for (const auto& w : prepared->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const auto& u : prepared->unwrapped)
+    std::printf("unwrap: mesh %d '%s' (%s): %d charts, %d×%d texels, L2 stretch %.3f, %.2f s\n", u.mesh,
+                scene->meshes[size_t(u.mesh)].name.c_str(), u.why.c_str(), u.stats.charts, u.stats.width,
+                u.stats.height, u.stats.l2Stretch, u.stats.seconds);
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook bake: %s\n", plan.message().c_str());

@@ -1,4 +1,5 @@
-// glimcook inspect SCENE [--json]: what the importer makes of a glTF file.
+// glimcook inspect SCENE [--json] [bake options]: what the importer makes of a glTF file,
+// and each instance's lighting (lightmap or probes, and why) under the bake options given.
 // Exit codes as commands.h: 0 ok, 1 usage, 2 bad input.
 #include <cstdio>
 #include <cstring>
@@ -6,6 +7,8 @@
 
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
+#include "cooker/plan/option_table.h"
 
 namespace glim::cli {
 namespace {
@@ -57,7 +60,7 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-void printJson(const cook::Scene& s, const Summary& r) {
+void printJson(const cook::Scene& s, const Summary& r, const std::vector<std::string>& warnings) {
   // Instance triangles count each placement: what the bake rasterises.
   size_t instanceTriangles = 0;
   for (const auto& i : s.instances)
@@ -77,13 +80,21 @@ void printJson(const cook::Scene& s, const Summary& r) {
   std::printf("  \"probeVolumes\": %zu,\n  \"cameras\": [", s.probeVolumes.size());
   for (size_t i = 0; i < s.cameras.size(); ++i) std::printf("%s%s", i ? ", " : "", jsonString(s.cameras[i].name).c_str());
   std::printf("],\n  \"draco\": %s,\n  \"dracoPrimitives\": %zu,\n", r.draco ? "true" : "false", r.draco);
+  std::printf("  \"instanceLighting\": [");
+  for (size_t i = 0; i < s.instances.size(); ++i) {
+    const auto& inst = s.instances[i];
+    std::printf("%s\n    {\"name\": %s, \"lighting\": %s, \"reason\": %s}", i ? "," : "", jsonString(inst.name).c_str(),
+                jsonString(inst.dynamic ? "dynamic" : inst.lightmapped ? "lightmap" : "probes").c_str(),
+                jsonString(inst.lightmapReason).c_str());
+  }
+  std::printf("%s],\n", s.instances.empty() ? "" : "\n  ");
   std::printf("  \"degenerateTrianglesDropped\": %zu,\n  \"warnings\": [", s.stats.degenerateTrianglesDropped);
-  for (size_t i = 0; i < s.warnings.size(); ++i)
-    std::printf("%s\n    %s", i ? "," : "", jsonString(s.warnings[i]).c_str());
-  std::printf("%s]\n}\n", s.warnings.empty() ? "" : "\n  ");
+  for (size_t i = 0; i < warnings.size(); ++i)
+    std::printf("%s\n    %s", i ? "," : "", jsonString(warnings[i]).c_str());
+  std::printf("%s]\n}\n", warnings.empty() ? "" : "\n  ");
 }
 
-void printText(const cook::Scene& s, const Summary& r) {
+void printText(const cook::Scene& s, const Summary& r, const std::vector<std::string>& warnings) {
   std::printf("%s\n", s.sourcePath.c_str());
   std::printf("  meshes       %zu (%zu primitives, %zu triangles%s)\n", s.meshes.size(), r.primitives, r.triangles,
               r.draco ? ", Draco" : "");
@@ -95,6 +106,11 @@ void printText(const cook::Scene& s, const Summary& r) {
   }
   std::printf("  instances    %zu (%zu lightmapped, %zu probe-lit, %zu dynamic)\n", s.instances.size(), r.lightmapped,
               r.probeLit, r.dynamic);
+  for (size_t i = 0; i < s.instances.size(); ++i) {
+    const auto& inst = s.instances[i];
+    std::printf("    [%zu] %-24s %s - %s\n", i, inst.name.c_str(),
+                inst.dynamic ? "dynamic" : inst.lightmapped ? "lightmap" : "probes", inst.lightmapReason.c_str());
+  }
   std::printf("  materials    %zu (%zu skin)\n", s.materials.size(), r.skin);
   std::printf("  images       %zu (%zu decoded)\n", s.images.size(), r.imagesLoaded);
   std::printf("  lights       %zu directional, %zu point, %zu spot, %zu shapes\n", r.directional, r.point, r.spot,
@@ -105,24 +121,45 @@ void printText(const cook::Scene& s, const Summary& r) {
   std::printf("  cameras      %zu", s.cameras.size());
   for (const auto& c : s.cameras) std::printf(" '%s'", c.name.c_str());
   std::printf("\n  degenerate   %zu triangles dropped\n", s.stats.degenerateTrianglesDropped);
-  std::printf("  warnings     %zu\n", s.warnings.size());
-  for (const auto& w : s.warnings) std::printf("    %s\n", w.c_str());
+  std::printf("  warnings     %zu\n", warnings.size());
+  for (const auto& w : warnings) std::printf("    %s\n", w.c_str());
 }
 
 }  // namespace
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: glimcook inspect SCENE.gltf|.glb [--json] [bake options]\n"
+    "What the importer makes of the file, and per instance lightmap or probes and why under the bake\n"
+    "options given (--texels-per-meter, --unwrap, --lightmap-min-texels, ...; glimcook bake --help).\n";
+
+}  // namespace
+
 int runInspect(int argc, char** argv) {
+  cook::BakeOptions options;
+  std::vector<std::string> rest;
+  if (Status st = cook::parseBakeArgs(argc, argv, 1, options, rest, {}, {"--json", "-h", "--help"}); !st) {
+    std::fprintf(stderr, "glimcook inspect: %s\n%s", st.message().c_str(), kUsage);
+    return 1;
+  }
   const char* path = nullptr;
   bool json = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--json") == 0) json = true;
-    else if (argv[i][0] == '-' || path) {
-      std::fprintf(stderr, "usage: glimcook inspect SCENE.gltf|.glb [--json]\n");
+  for (const std::string& a : rest) {
+    if (a == "--json") {
+      json = true;
+    } else if (a == "-h" || a == "--help") {
+      std::printf("%s", kUsage);
+      return 0;
+    } else if (a[0] == '-' || path) {
+      std::fprintf(stderr, "%s", kUsage);
       return 1;
-    } else path = argv[i];
+    } else {
+      path = a.c_str();
+    }
   }
   if (!path) {
-    std::fprintf(stderr, "usage: glimcook inspect SCENE.gltf|.glb [--json]\n");
+    std::fprintf(stderr, "%s", kUsage);
     return 1;
   }
   auto scene = cook::importScene(path);
@@ -130,9 +167,16 @@ int runInspect(int argc, char** argv) {
     std::fprintf(stderr, "glimcook inspect: %s\n", scene.message().c_str());
     return 2;
   }
+  auto prepared = cook::prepareLightmaps(*scene, options);
+  if (!prepared) {
+    std::fprintf(stderr, "glimcook inspect: %s\n", prepared.message().c_str());
+    return 1;
+  }
+  std::vector<std::string> warnings = scene->warnings;
+  warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
   const Summary r = summarise(scene.value());
-  if (json) printJson(scene.value(), r);
-  else printText(scene.value(), r);
+  if (json) printJson(scene.value(), r, warnings);
+  else printText(scene.value(), r, warnings);
   return 0;
 }
 

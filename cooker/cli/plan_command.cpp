@@ -8,6 +8,7 @@
 #include "cooker/bake/estimate.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -64,6 +65,12 @@ int runPlan(int argc, char** argv) {
     return 2;
   }
   for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  auto prepared = cook::prepareLightmaps(*scene, options);
+  if (!prepared) {
+    std::fprintf(stderr, "glimcook plan: %s\n", prepared.message().c_str());
+    return 1;
+  }
+  for (const auto& w : prepared->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook plan: %s\n", plan.message().c_str());

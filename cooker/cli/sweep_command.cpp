@@ -11,6 +11,7 @@
 #include "cooker/bake/sweep.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -99,6 +100,14 @@ int runSweep(int argc, char** argv) {
     std::fprintf(stderr, "glimcook sweep: %s\n", scene.message().c_str());
     return 2;
   }
+  for (const auto& w : scene->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  // Lightmap or probes, and generated UVs, decided once for every setting (at the base density).
+  auto prepared = cook::prepareLightmaps(*scene, so.base);
+  if (!prepared) {
+    std::fprintf(stderr, "glimcook sweep: %s\n", prepared.message().c_str());
+    return 1;
+  }
+  for (const auto& w : prepared->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   auto key = cook::sceneContentKey(scenePath);
   if (!key) {
     std::fprintf(stderr, "glimcook sweep: %s\n", key.message().c_str());

@@ -6,6 +6,8 @@
 
 #include "cooker/import/accessor_reader.h"
 #include "cooker/import/draco_primitive.h"
+#include "cooker/import/glim_extras.h"
+#include "cooker/import/json_value.h"
 
 namespace glim::cook::detail {
 namespace {
@@ -152,6 +154,9 @@ Status importMeshes(const ImportContext& ctx, const std::map<std::pair<int, int>
     const auto& gm = model.meshes[m];
     Mesh mesh;
     mesh.name = gm.name;
+    if (auto st = readMeshExtras(extrasFromJson(gm.extras_json_string), "/meshes/" + std::to_string(m) + "/extras/glim", ctx, mesh);
+        !st)
+      return ctx.prefixed(st.error());
     for (size_t p = 0; p < gm.primitives.size(); ++p) {
       const auto& prim = gm.primitives[p];
       const std::string element = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);

@@ -175,10 +175,14 @@ Result<NodeExtras> readNodeExtras(const tinygltf::Value& extras, const std::stri
   if (!g) return g.error();
   if (!g.value()) return out;
   const auto& glim = *g.value();
-  warnUnknownKeys(glim, {"dynamic", "light"}, pointer, ctx);
+  warnUnknownKeys(glim, {"dynamic", "light", "lightmap"}, pointer, ctx);
   if (const auto* d = member(glim, "dynamic")) {
     if (!d->IsBool()) return makeError(pointer + "/dynamic: not true or false");
     out.dynamic = d->Get<bool>();
+  }
+  if (const auto* l = member(glim, "lightmap")) {
+    if (!l->IsBool()) return makeError(pointer + "/lightmap: not true or false");
+    out.lightmap = l->Get<bool>();
   }
   if (const auto* l = member(glim, "light")) {
     auto light = readShapeLight(*l, pointer + "/light");
@@ -186,6 +190,21 @@ Result<NodeExtras> readNodeExtras(const tinygltf::Value& extras, const std::stri
     out.light = light.value();
   }
   return out;
+}
+
+Status readMeshExtras(const tinygltf::Value& extras, const std::string& pointer, const ImportContext& ctx, Mesh& mesh) {
+  auto g = glimObject(extras, pointer);
+  if (!g) return g.error();
+  if (!g.value()) return {};
+  const auto& glim = *g.value();
+  warnUnknownKeys(glim, {"unwrap", "lightmap"}, pointer, ctx);
+  for (const char* key : {"unwrap", "lightmap"}) {
+    const auto* v = member(glim, key);
+    if (!v) continue;
+    if (!v->IsBool()) return makeError(pointer + "/" + key + ": not true or false");
+    (std::string(key) == "unwrap" ? mesh.unwrap : mesh.lightmap) = v->Get<bool>();
+  }
+  return {};
 }
 
 Result<std::optional<SkinParams>> readMaterialExtras(const tinygltf::Value& extras, const std::string& pointer,

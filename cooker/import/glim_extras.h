@@ -15,9 +15,13 @@ Status readSceneExtras(const tinygltf::Value& extras, const std::string& pointer
 
 struct NodeExtras {
   bool dynamic = false;
+  std::optional<bool> lightmap;
   std::optional<ShapeLight> light;  // transform and node left for the caller
 };
 Result<NodeExtras> readNodeExtras(const tinygltf::Value& extras, const std::string& pointer, const ImportContext& ctx);
+
+// meshes[i].extras.glim: unwrap, lightmap -> Mesh.
+Status readMeshExtras(const tinygltf::Value& extras, const std::string& pointer, const ImportContext& ctx, Mesh& mesh);
 
 // materials[i].extras.glim.skin -> SkinParams.
 Result<std::optional<SkinParams>> readMaterialExtras(const tinygltf::Value& extras, const std::string& pointer,

@@ -164,6 +164,7 @@ Status importSceneGraph(const ImportContext& ctx) {
         inst.mesh = n.mesh;
         inst.transform = world;
         inst.dynamic = dynamic;
+        inst.lightmap = extras->lightmap;
         inst.lightmapped = !dynamic && mesh.hasLightmapUV();
         ctx.scene->instances.push_back(inst);
       }

@@ -35,6 +35,12 @@ constexpr size_t kEffectCount = 10;
 const char* effectName(Effect e);                       // "emissive-pass", ...
 std::optional<Effect> parseEffect(const std::string& name);
 
+// --unwrap: which static meshes get generated lightmap UVs (docs/bake.md "Unwrap").
+//   auto: those without TEXCOORD_1 or whose TEXCOORD_1 overlaps itself, and those with
+//   extras.glim.unwrap true, never those with false; always: every one; never: none.
+enum class UnwrapMode : uint8_t { Auto, Always, Never };
+const char* unwrapModeName(UnwrapMode m);
+
 // auto = the plan decides from the scene; on/off = forced by the user.
 enum class EffectMode : uint8_t { Auto, On, Off };
 
@@ -61,6 +67,10 @@ struct BakeOptions {
   int shadowMapResolution = 0; // 0 = from quality
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
   float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m
+  // Lightmap or probes per instance (docs/bake.md "Lightmap or probes"); unset = 16 and 1.
+  UnwrapMode unwrap = UnwrapMode::Auto;  // --unwrap auto|always|never
+  double lightmapMinTexels = -1.0;  // --lightmap-min-texels: smaller surfaces (in texels) are probe-lit
+  double lightmapMinWidth = -1.0;   // --lightmap-min-width: narrower instances (texels across) are probe-lit
   std::array<EffectMode, kEffectCount> effects{};  // --effect NAME=on|off
   std::string dumpDir;         // "" = no dump
   // Called with a stage name and its progress in [0, 1]; may be empty.

@@ -96,6 +96,10 @@ std::optional<Effect> parseEffect(const std::string& name) {
   return std::nullopt;
 }
 
+const char* unwrapModeName(UnwrapMode m) {
+  return m == UnwrapMode::Always ? "always" : m == UnwrapMode::Never ? "never" : "auto";
+}
+
 const char* qualityName(BakeQuality q) {
   return q == BakeQuality::Draft ? "draft" : q == BakeQuality::High ? "high" : "default";
 }
@@ -137,6 +141,9 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.staticShadowRays = o.staticShadowRays;
   s.probeSpacing = o.probeSpacing > 0.0f ? o.probeSpacing : 2.0f;
   s.probeSpacingForced = o.probeSpacing > 0.0f;
+  s.unwrap = o.unwrap;
+  s.lightmapMinTexels = o.lightmapMinTexels >= 0.0 ? o.lightmapMinTexels : 16.0;
+  s.lightmapMinWidth = o.lightmapMinWidth >= 0.0 ? o.lightmapMinWidth : 1.0;
   s.threads = o.threads;
   return s;
 }
@@ -194,14 +201,17 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
       ip.reason = "dynamic (extras.glim.dynamic): lit by the probes at run time, invisible to the bake";
       ++plan.dynamicInstances;
     } else if (!inst.lightmapped) {
-      ip.reason = "static without lightmap UVs (TEXCOORD_1) on every primitive: lit by the probes";
+      // prepareLightmaps (lightmap_policy.h) says why; a scene it has not seen, by its UVs alone.
+      ip.reason = !inst.lightmapReason.empty()
+                      ? inst.lightmapReason
+                      : "static without lightmap UVs (TEXCOORD_1) on every primitive: lit by the probes";
       ++plan.probeLitInstances;
     } else if (lightmapOff) {
       ip.reason = "static with lightmap UVs, but the lightmap is forced off (--effect lightmap=off): lit by the probes";
       ++plan.probeLitInstances;
     } else {
       ip.lightmapped = true;
-      ip.reason = "static with lightmap UVs (TEXCOORD_1): lightmapped";
+      ip.reason = !inst.lightmapReason.empty() ? inst.lightmapReason : "static with lightmap UVs (TEXCOORD_1): lightmapped";
       ++plan.lightmappedInstances;
     }
     forEachMaterial(scene, inst, [&](size_t m, const Primitive& p) {
@@ -238,9 +248,13 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   const PunctualLight* sun = scene.sun();
 
   // Lightmap.
+  size_t generated = 0;
+  for (size_t i = 0; i < scene.instances.size(); ++i)
+    if (plan.instances[i].lightmapped && scene.meshes[size_t(scene.instances[i].mesh)].lightmapGrid) ++generated;
   if (plan.lightmappedInstances > 0)
     decide(Effect::Lightmap, true, count(plan.lightmappedInstances, "static instance has", "static instances have") +
-                                        " lightmap UVs (TEXCOORD_1)");
+                                        " lightmap UVs (TEXCOORD_1" +
+                                        (generated ? ", generated for " + std::to_string(generated) : std::string()) + ")");
   else
     decide(Effect::Lightmap, false, lightmapOff ? "every instance is lit by the probes"
                                                 : "nothing is lightmapped: no static instance has lightmap UVs (TEXCOORD_1) on every primitive");
@@ -425,6 +439,9 @@ std::string BakePlan::json(int indent) const {
   // Only when on, so that a plan without them is the same bytes as before they existed.
   if (s.bounceExtrapolation) kv.insert(kv.begin() + 10, {"bounceExtrapolation", "true"});
   if (s.laterPassRays < 1.0) kv.insert(kv.begin() + 10 + (s.bounceExtrapolation ? 1 : 0), {"laterPassRays", num(s.laterPassRays)});
+  if (s.unwrap != UnwrapMode::Auto) kv.emplace_back("unwrap", jsonString(unwrapModeName(s.unwrap)));
+  if (s.lightmapMinTexels != 16.0) kv.emplace_back("lightmapMinTexels", num(s.lightmapMinTexels));
+  if (s.lightmapMinWidth != 1.0) kv.emplace_back("lightmapMinWidth", num(s.lightmapMinWidth));
   for (size_t i = 0; i < kv.size(); ++i)
     o += pad(2) + jsonString(kv[i].first) + ":" + sp + kv[i].second + (i + 1 < kv.size() ? "," : "") + nl;
   o += pad(1) + "}," + nl;

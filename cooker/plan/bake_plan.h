@@ -53,6 +53,9 @@ struct BakeSettings {
   bool staticShadowRays = false;
   float probeSpacing = 2.0f;
   bool probeSpacingForced = false;  // --probe-spacing given: it also replaces the scene's volumes' spacing
+  UnwrapMode unwrap = UnwrapMode::Auto;
+  double lightmapMinTexels = 16.0;
+  double lightmapMinWidth = 1.0;
   int threads = 0;
 };
 

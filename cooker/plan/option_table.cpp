@@ -232,6 +232,32 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) { return numGiven(o.probeSpacing, 0.0f); },
                [](const S& s) { return num(s.probeSpacing); }});
+  t.push_back({"unwrap", OptionType::Choice, "auto|always|never", 0, 0, false, "auto|always|never",
+               "Which static meshes get generated lightmap UVs: auto, those without TEXCOORD_1 or whose "
+               "TEXCOORD_1 overlaps itself (a mesh's extras.glim.unwrap true or false decides for it); always, "
+               "every lightmapped one; never, none (docs/bake.md \"Unwrap\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "auto") o.unwrap = UnwrapMode::Auto;
+                 else if (v == "always") o.unwrap = UnwrapMode::Always;
+                 else if (v == "never") o.unwrap = UnwrapMode::Never;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.unwrap == UnwrapMode::Auto ? "" : unwrapModeName(o.unwrap); },
+               [](const S& s) -> std::string { return unwrapModeName(s.unwrap); }});
+  t.push_back({"lightmap-min-texels", OptionType::Number, "N", 0, 1e6, false, "",
+               "A static instance whose surface would cover fewer lightmap texels than N at the density is lit "
+               "by the probes instead (0: no limit; extras.glim.lightmap true overrides; docs/bake.md \"Lightmap "
+               "or probes\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.lightmapMinTexels); },
+               [](const O& o) { return numGiven(o.lightmapMinTexels, -1.0); },
+               [](const S& s) { return num(s.lightmapMinTexels); }});
+  t.push_back({"lightmap-min-width", OptionType::Number, "W", 0, 1e4, false, "",
+               "A static instance narrower than W texels across its second-longest axis (a pole, a cable, a "
+               "rail) is lit by the probes instead (0: no limit; extras.glim.lightmap true overrides).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.lightmapMinWidth); },
+               [](const O& o) { return numGiven(o.lightmapMinWidth, -1.0); },
+               [](const S& s) { return num(s.lightmapMinWidth); }});
   t.push_back({"effect", OptionType::List, "NAME=auto|on|off", 0, 0, false, "",
                "Force an effect on or off whatever the scene calls for (repeatable). NAME: emissive-pass, "
                "direct-light, bounces, lightmap, static-shadow, probes, skin, environment.",

@@ -190,6 +190,26 @@ TEST(GlimExtras, BadValuesNameTheirJsonPointer) {
   }
 }
 
+TEST(GlimExtras, LightmapAndUnwrapOnMeshesAndNodes) {
+  TempDir dir;
+  auto q = makeQuad();
+  q.doc["meshes"][0]["extras"]["glim"] = json::parse(R"({"unwrap": false, "lightmap": true})");
+  q.doc["nodes"][0]["extras"]["glim"] = json::parse(R"({"lightmap": false})");
+  const auto s = importOk(dir, q);
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].unwrap, std::optional<bool>(false));
+  EXPECT_EQ(s.meshes[0].lightmap, std::optional<bool>(true));
+  ASSERT_EQ(s.instances.size(), 1u);
+  EXPECT_EQ(s.instances[0].lightmap, std::optional<bool>(false));
+  EXPECT_TRUE(s.warnings.empty());
+  q = makeQuad();
+  q.doc["meshes"][0]["extras"]["glim"] = json::parse(R"({"unwrap": "yes"})");
+  EXPECT_NE(importError(dir, q).find("quad.gltf: /meshes/0/extras/glim/unwrap: not true or false"), std::string::npos);
+  q = makeQuad();
+  q.doc["nodes"][0]["extras"]["glim"] = json::parse(R"({"lightmap": 1})");
+  EXPECT_NE(importError(dir, q).find("quad.gltf: /nodes/0/extras/glim/lightmap: not true or false"), std::string::npos);
+}
+
 TEST(GlimExtras, UnknownNamesWarn) {
   TempDir dir;
   auto q = makeQuad();
