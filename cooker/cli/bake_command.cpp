@@ -16,6 +16,7 @@
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/target_profile.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 #include "cooker/pack/write_level_file.h"
 
@@ -131,8 +132,9 @@ int runBake(int argc, char** argv) {
   if (targets.empty()) targets.push_back(options.pack.target);
   const bool manyTargets = targets.size() > 1;
 
-  auto scene = importForBake("bake", scenePath, options);
-  if (!scene) return 2;
+  int exitCode = 0;
+  auto scene = importForBake("bake", scenePath, options, true, exitCode);
+  if (!scene) return exitCode;
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook bake: %s\n", plan.message().c_str());

@@ -11,9 +11,12 @@
 namespace glim::cli {
 
 // What glimcook bake, plan and sweep do first: import SCENE, print the importer's warnings, apply
-// --sky/--sun and the default sky (cooker/plan/light_overrides.h). Empty after printing
-// "glimcook COMMAND: <why>" when the file or the sky image cannot be read (exit code 2).
-std::optional<cook::Scene> importForBake(const char* command, const std::string& path, const cook::BakeOptions& options);
+// --sky/--sun and the default sky (cooker/plan/light_overrides.h), then decide lightmap or probes
+// per instance and generate the missing lightmap UVs (cooker/plan/lightmap_policy.h; `printUnwrap`
+// prints a line per unwrapped mesh). Empty after printing "glimcook COMMAND: <why>", with
+// `exitCode` 2 when a file cannot be read and 1 when the options cannot be carried out.
+std::optional<cook::Scene> importForBake(const char* command, const std::string& path, const cook::BakeOptions& options,
+                                         bool printUnwrap, int& exitCode);
 
 int runInspect(int argc, char** argv);  // glimcook inspect SCENE [--json]
 int runBake(int argc, char** argv);     // glimcook bake SCENE -o LEVEL.glim [options]

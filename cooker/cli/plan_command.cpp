@@ -8,6 +8,7 @@
 #include "cooker/bake/estimate.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -58,8 +59,9 @@ int runPlan(int argc, char** argv) {
     }
   }
   if (scenePath.empty()) return usage("no scene given");
-  auto scene = importForBake("plan", scenePath, options);
-  if (!scene) return 2;
+  int exitCode = 0;
+  auto scene = importForBake("plan", scenePath, options, false, exitCode);
+  if (!scene) return exitCode;
   auto plan = cook::planBake(*scene, options);
   if (!plan) {
     std::fprintf(stderr, "glimcook plan: %s\n", plan.message().c_str());

@@ -11,6 +11,7 @@
 #include "cooker/bake/sweep.h"
 #include "cooker/cli/commands.h"
 #include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
 #include "cooker/plan/option_table.h"
 
 namespace glim::cli {
@@ -94,8 +95,9 @@ int runSweep(int argc, char** argv) {
   if (so.knobs.empty()) return usage("nothing to vary (--vary KNOB=V1,V2,...)");
   if (reference != "high") so.referenceFile = reference;
 
-  auto scene = importForBake("sweep", scenePath, so.base);
-  if (!scene) return 2;
+  int exitCode = 0;
+  auto scene = importForBake("sweep", scenePath, so.base, false, exitCode);
+  if (!scene) return exitCode;
   auto key = cook::sceneContentKey(scenePath);
   if (!key) {
     std::fprintf(stderr, "glimcook sweep: %s\n", key.message().c_str());

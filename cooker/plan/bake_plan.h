@@ -52,8 +52,11 @@ struct BakeSettings {
   int shadowMapResolution = 8192;
   bool staticShadowRays = false;
   float probeSpacing = 2.0f;
-  bool probeSpacingForced = false;
-  uint32_t seed = 1;  // --probe-spacing given: it also replaces the scene's volumes' spacing
+  bool probeSpacingForced = false;  // --probe-spacing given: it also replaces the scene's volumes' spacing
+  uint32_t seed = 1;
+  UnwrapMode unwrap = UnwrapMode::Auto;
+  double lightmapMinTexels = 16.0;
+  double lightmapMinWidth = 1.0;
   int threads = 0;
 };
 
