@@ -1,4 +1,5 @@
-// GLSL 330 core prelude: maps the shared sources' names onto 330 syntax.
+// GLSL 330 core prelude: maps the shared sources' macros (shaders_gles2/, written
+// to ESSL 1.00) onto 330 syntax.
 // Precision qualifiers in the shared code are accepted and ignored by GLSL 330.
 #ifdef GLIM_VERTEX
 #define GLIM_ATTRIBUTE in

@@ -1,5 +1,5 @@
-# ESSL 1.00 sources of the GLES2 feature level, plus the lighting maths that the
-# GL3 sources include (written once, in the common subset of ESSL 1.00 and
-# GLSL 330 that the GL3 prelude maps).
+# Every shared shader source (both feature levels' stages and includes), written
+# to the ESSL 1.00 floor, and the GLES2 prelude; shaders_gl3/ adds the GL3
+# prelude (README.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake)
 glim_embed_shaders(glim_shaders_gles2 gles2 ${CMAKE_CURRENT_SOURCE_DIR})

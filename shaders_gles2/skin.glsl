@@ -1,4 +1,5 @@
-// Pre-integrated skin (the seed's "Pre-Integrated Skin Shading"), texture-free:
+// Pre-integrated skin (Penner and Borshukov, "Pre-Integrated Skin Shading", GPU
+// Pro 2, 2011; docs/skin.md), texture-free:
 // the direct term replaces max(0, N.L) by skinDirect(N.L, curvature), the
 // indirect term convolves the SH with skinIndirect's zonal harmonics instead of
 // Lambert's (ZH0 = 0.886227, ZH1 = 1.023327). The constants come from the cooker's

@@ -204,7 +204,7 @@ struct InstanceRecord {
 };
 static_assert(sizeof(InstanceRecord) == 112);
 
-// LMAP: two RGBA8 images per page (SH luma; chroma + DF shadow), see DESIGN.md.
+// LMAP: two RGBA8 images per page (SH luma; chroma + DF shadow), see docs/lightmap-encoding.md.
 struct LightmapPageRecord {
   uint32_t width;
   uint32_t height;
@@ -228,7 +228,7 @@ struct StaticShadowRecord {
   float sunDirection[3];   // unit, the direction light travels (world)
   float sunColor[3];       // linear
   float sunIntensity;
-  float dfSquareSize;      // metres (0.5 in the notes)
+  float dfSquareSize;      // metres (0.5 by default, docs/static-shadow.md)
   uint32_t dfGridSamples;  // per side of the square
   uint32_t shadowMapSize;  // texels per side of the bake's shadow map
   float dfEdge;            // value at the lit/shadow edge (0.5)

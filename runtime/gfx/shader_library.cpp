@@ -58,14 +58,6 @@ std::optional<std::string_view> shaderFile(FeatureLevel level, std::string_view 
   return findIn(embedded::k_gles2, embedded::k_gles2_count, name);
 }
 
-std::vector<std::string> shaderFileNames(FeatureLevel level) {
-  std::vector<std::string> names;
-  const EmbeddedShaderFile* files = level == FeatureLevel::Gl3 ? embedded::k_gl3 : embedded::k_gles2;
-  size_t count = level == FeatureLevel::Gl3 ? embedded::k_gl3_count : embedded::k_gles2_count;
-  for (size_t i = 0; i < count; ++i) names.emplace_back(files[i].name);
-  return names;
-}
-
 Result<std::string> assembleShader(FeatureLevel level, ShaderStage stage, std::string_view entry, ShaderKey key,
                                    const ShaderOptions& options) {
   auto text = shaderFile(level, entry);

@@ -1,5 +1,5 @@
 // Linear-light colour helpers: Rec.709 luma and luma-normalised chromaticity,
-// as the lightmap storage of DESIGN.md uses them.
+// as the lightmap storage uses them (docs/lightmap-encoding.md).
 #pragma once
 
 #include <glm/glm.hpp>

@@ -1,5 +1,5 @@
 // Lightmap texel storage: SH L1 luma + average chroma in two RGBA8 texels, as
-// DESIGN.md "Lightmap storage" and docs/lightmap-encoding.md describe.
+// docs/lightmap-encoding.md describes.
 //   page A = (L0, L1x/L0, L1y/L0, L1z/L0)   page B = (chroma r, chroma g, DF shadow, reserved)
 // L0 is clamped to the level's luma range [0, maxLuma] and stored with a square-root
 // curve (more codes in the dark, where bounce-only areas live); L1 is stored relative to

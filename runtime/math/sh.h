@@ -1,5 +1,5 @@
-// Real orthonormal spherical harmonics, order 1 (4 coefficients), as DESIGN.md
-// "SH L1" defines them: Y0 = 0.282095, Y1 = 0.488603·y, Y2 = 0.488603·z, Y3 = 0.488603·x.
+// Real orthonormal spherical harmonics, order 1 (4 coefficients), with the basis
+// docs/lightmap-encoding.md ("Input") uses: Y0 = 0.282095, Y1 = 0.488603·y, Y2 = 0.488603·z, Y3 = 0.488603·x.
 // Shared by the cooker (projection, accumulation) and the runtime (probe evaluation).
 #pragma once
 

@@ -1,5 +1,5 @@
-// The forward renderer: uploads a validated format::Level once and draws it
-// the way the engine notes do — lightmapped statics (SH luma + chroma, DF static
+// The forward renderer (docs/renderer.md): uploads a validated format::Level once
+// and draws it — lightmapped statics (SH luma + chroma, DF static
 // shadow), probe-lit dynamic objects and statics without lightmap UVs (probe SH
 // + shadow as uniforms, interpolated on the CPU), the sun's direct light with
 // GGX, sky specular from the prefiltered environment, one dynamic shadow map

@@ -11,8 +11,9 @@
 namespace glim::sample {
 
 // Skin curvature mapping. The pre-integrated skin model covers ring radii r
-// in [2, 16] of its units (mm in the d'Eon profile), and the seed's shader
-// maps curvature c in [0,1] to 1/r = c * (1/2 - 1/16) + 1/16. The cooker
+// in [2, 16] of its units (mm in the d'Eon profile), and the runtime's
+// skin shader maps curvature c in [0,1] to 1/r = c * (1/2 - 1/16) + 1/16
+// (docs/skin.md, "Curvature from the mesh"). The cooker
 // (cooker/skin/mesh_curvature.h) turns a mesh's mean curvature |H| in 1/m
 // into 1/r in the model's units as |H| * curvatureScale / 1000. The skin
 // spheres are 2-16 cm, large enough to see from a camera, so curvatureScale
