@@ -167,6 +167,8 @@ DeviceCaps queryDeviceCaps() {
   else if (caps.api == Api::GL3) fillFromGl3Core(caps);
   else fillForEmulatedGles2(caps);
 
+  caps.textureNpot = caps.api == Api::GL3 || caps.hasExtension("GL_OES_texture_npot");
+
   if (caps.ext.EXT_texture_filter_anisotropic) {
     GLfloat anisotropy = 1.0f;
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);

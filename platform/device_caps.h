@@ -17,6 +17,10 @@
 //    a `#version 100` shader using them compiles). Half-float and float
 //    textures are false there: GL_HALF_FLOAT_OES is not a desktop enum, and
 //    desktop GL may store unsized GL_RGBA/GL_FLOAT data at 8 bits.
+// textureNpot: full non-power-of-two textures (mip chains and GL_REPEAT): core
+// in GL3, GL_OES_texture_npot on ES and on the GLES2 emulation. Device profiles
+// clamp it like the rest (runtime/quality/device_profile.h), so every decision
+// that depends on it reads this field, never the extension string.
 // The renderable* booleans are not read from strings: queryDeviceCaps makes
 // the texture, attaches it to an FBO and checks completeness (see
 // render_target_probe.h), using the formats the API's code would use.
@@ -90,8 +94,19 @@ struct DeviceCaps {
   bool renderableFloat = false;         // RGBA 32-bit float colour texture
   bool renderableDepthTexture = false;  // depth texture as the only attachment
 
+  bool textureNpot = false;             // see above
+
   bool hasExtension(std::string_view name) const;
 };
+
+// Fragment sampler budget of glim's feature levels, defined here once: GLES2 8
+// (the ES 2.0 minimum of GL_MAX_TEXTURE_IMAGE_UNITS, what the iOS SGX GPUs
+// have), GL3 16 (the GL 3.3 minimum). runtime/gfx and runtime/quality read these.
+constexpr int kGles2FragmentSamplerBudget = 8;
+constexpr int kGl3FragmentSamplerBudget = 16;
+constexpr int fragmentSamplerBudget(Api api) {
+  return api == Api::GL3 ? kGl3FragmentSamplerBudget : kGles2FragmentSamplerBudget;
+}
 
 // Queries the glim context current on this thread (for the Api it was made
 // for). Leaves GL state as it found it apart from the error flag, which it

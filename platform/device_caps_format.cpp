@@ -71,6 +71,7 @@ std::string toJson(const DeviceCaps& caps) {
   j["renderableHalfFloat"] = caps.renderableHalfFloat;
   j["renderableFloat"] = caps.renderableFloat;
   j["renderableDepthTexture"] = caps.renderableDepthTexture;
+  j["textureNpot"] = caps.textureNpot;
   nlohmann::ordered_json ext = nlohmann::ordered_json::object();
   forEachExtension(caps.ext, [&](const char* name, bool value) { ext[name] = value; });
   j["ext"] = ext;
@@ -101,6 +102,7 @@ std::string toText(const DeviceCaps& caps) {
   line("renderableHalfFloat", yesNo(caps.renderableHalfFloat));
   line("renderableFloat", yesNo(caps.renderableFloat));
   line("renderableDepthTexture", yesNo(caps.renderableDepthTexture));
+  line("textureNpot", yesNo(caps.textureNpot));
   forEachExtension(caps.ext, [&](const char* name, bool value) { line(name, yesNo(value)); });
   line("extensions", caps.extensions.size());
   return out.str();

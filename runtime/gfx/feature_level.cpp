@@ -1,7 +1,5 @@
 #include "runtime/gfx/feature_level.h"
 
-#include "runtime/quality/device_profile.h"
-
 namespace glim::gfx {
 
 const char* featureLevelName(FeatureLevel level) { return level == FeatureLevel::Gl3 ? "gl3" : "gles2"; }
@@ -16,9 +14,9 @@ platform::Api contextApi(FeatureLevel level) {
   return level == FeatureLevel::Gl3 ? platform::Api::GL3 : platform::Api::GLES2;
 }
 
-int fragmentSamplerBudget(FeatureLevel level) { return level == FeatureLevel::Gl3 ? 16 : 8; }
+int fragmentSamplerBudget(FeatureLevel level) { return platform::fragmentSamplerBudget(contextApi(level)); }
 
-Result<FeatureLevel> chooseFeatureLevel(const quality::DeviceProfile* profile, std::optional<FeatureLevel> request) {
+Result<FeatureLevel> chooseFeatureLevel(const ProfileLevels* profile, std::optional<FeatureLevel> request) {
   if (request) {
     if (*request == FeatureLevel::Gl3 && profile && !profile->gl3)
       return makeError("device profile " + profile->name + " has no GL3 feature level (" + profile->description +
@@ -29,7 +27,7 @@ Result<FeatureLevel> chooseFeatureLevel(const quality::DeviceProfile* profile, s
   return FeatureLevel::Gl3;
 }
 
-Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps, const quality::DeviceProfile* profile,
+Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps, const ProfileLevels* profile,
                                                std::optional<FeatureLevel> request) {
   const FeatureLevel contextLevel = caps.api == platform::Api::GL3 ? FeatureLevel::Gl3 : FeatureLevel::Gles2;
   FeatureLevelChoice choice;
@@ -45,8 +43,9 @@ Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps,
     choice.reason = request ? "GL3 requested" : "GL3: the context is desktop GL " + std::to_string(caps.majorVersion) +
                                                     "." + std::to_string(caps.minorVersion) + " core";
   } else {
-    if (caps.maxFragmentTextureUnits < 8)
-      return makeError("GLES2 feature level needs 8 fragment texture units; the device has " +
+    if (caps.maxFragmentTextureUnits < platform::kGles2FragmentSamplerBudget)
+      return makeError("GLES2 feature level needs " + std::to_string(platform::kGles2FragmentSamplerBudget) +
+                       " fragment texture units; the device has " +
                        std::to_string(caps.maxFragmentTextureUnits));
     if (request)
       choice.reason = "GLES2 requested";
@@ -54,7 +53,8 @@ Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps,
       choice.reason = "GLES2: device profile " + profile->name + " is OpenGL ES 2.0 class";
     else
       choice.reason = "GLES2: the context is an ES 2.0 context";
-    choice.reason += " (ESSL 1.00, 8 fragment samplers, ES 2.0 API + queried extensions)";
+    choice.reason += " (ESSL 1.00, " + std::to_string(platform::kGles2FragmentSamplerBudget) +
+                     " fragment samplers, ES 2.0 API + queried extensions)";
   }
   return choice;
 }

@@ -13,10 +13,6 @@
 #include "platform/device_caps.h"
 #include "platform/result.h"
 
-namespace glim::quality {
-struct DeviceProfile;
-}
-
 namespace glim::gfx {
 
 enum class FeatureLevel { Gles2, Gl3 };
@@ -25,15 +21,24 @@ const char* featureLevelName(FeatureLevel level);  // "gles2", "gl3"
 std::optional<FeatureLevel> parseFeatureLevel(std::string_view name);
 platform::Api contextApi(FeatureLevel level);
 
-// Fragment sampler budget of the feature level (GLES2: 8, the tier glim ships to
-// ES 2.0 phones; GL3: 16, the GL 3.3 minimum).
+// Fragment sampler budget of the feature level (platform::fragmentSamplerBudget:
+// GLES2 8, GL3 16).
 int fragmentSamplerBudget(FeatureLevel level);
+
+// What a device profile says about the feature levels (runtime/quality's
+// DeviceProfile gives it, render::setupView passes it on; gfx does not read
+// profiles itself). Null where there is no profile.
+struct ProfileLevels {
+  std::string name;         // for messages
+  std::string description;
+  bool gl3 = true;          // the device can run the GL3 feature level
+};
 
 // Which context to make, before there is one: the user's request if any, else
 // GL3 where the profile (or, without a profile, the desktop) can run it, GLES2
 // otherwise. Fails when the request exceeds the profile ("--api gl3" with a
 // GLES2-only device profile).
-Result<FeatureLevel> chooseFeatureLevel(const quality::DeviceProfile* profile, std::optional<FeatureLevel> request);
+Result<FeatureLevel> chooseFeatureLevel(const ProfileLevels* profile, std::optional<FeatureLevel> request);
 
 struct FeatureLevelChoice {
   FeatureLevel level = FeatureLevel::Gles2;
@@ -44,7 +49,7 @@ struct FeatureLevelChoice {
 // that context (already clamped to the profile), the profile (may be null) and
 // the user's override (may be empty). Fails, with the reason, when the context
 // cannot run the requested level.
-Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps, const quality::DeviceProfile* profile,
+Result<FeatureLevelChoice> resolveFeatureLevel(const platform::DeviceCaps& caps, const ProfileLevels* profile,
                                                std::optional<FeatureLevel> request);
 
 }  // namespace glim::gfx

@@ -24,9 +24,10 @@ struct Field {
   FieldType type;
   int minValue = 0;  // Int: accepted range
   int maxValue = 0;
+  bool optional = false;  // may be left out (finish() gives the default)
 };
 
-// Every key is required; the order is the order docs/tiers.md describes them.
+// Every key is required but textureNpot; the order is the order docs/tiers.md describes them.
 const Field kFields[] = {
     {"description", FieldType::Text},
     {"platform", FieldType::Word},
@@ -47,6 +48,7 @@ const Field kFields[] = {
     {"standardDerivatives", FieldType::Bool},
     {"shadowSamplers", FieldType::Bool},
     {"textureLod", FieldType::Bool},
+    {"textureNpot", FieldType::Bool, 0, 0, true},
     {"preferredTier", FieldType::Tier},
     {"shadowMapSize", FieldType::Int, 64, 16384},
     {"reason", FieldType::Text},
@@ -130,6 +132,7 @@ class Parser {
                        : k == "fragmentHighp"       ? &d.fragmentHighp
                        : k == "standardDerivatives" ? &d.standardDerivatives
                        : k == "shadowSamplers"      ? &d.shadowSamplers
+                       : k == "textureNpot"         ? &d.textureNpot
                                                     : &d.textureLod;
         *target = b;
         return {};
@@ -169,10 +172,11 @@ class Parser {
   }
 
   // All keys present and the combinations make sense.
-  Result<void> finish(const Pending& p) const {
+  Result<void> finish(Pending& p) const {
     for (const Field& f : kFields)
-      if (p.keyLines.find(f.key) == p.keyLines.end())
+      if (!f.optional && p.keyLines.find(f.key) == p.keyLines.end())
         return error(p.profile.line, where(p) + "missing key " + quoted(f.key));
+    if (p.keyLines.find("textureNpot") == p.keyLines.end()) p.profile.textureNpot = p.profile.gl3;
     const DeviceProfile& d = p.profile;
     auto needs = [&](const char* key, bool value, const char* required, bool requiredValue) -> Result<void> {
       if (value && !requiredValue)
@@ -325,6 +329,7 @@ platform::DeviceCaps clampCaps(const platform::DeviceCaps& caps, const DevicePro
   c.renderableFloat = c.renderableFloat && profile.floatRenderable;
   e.OES_standard_derivatives = e.OES_standard_derivatives && profile.standardDerivatives;
   e.EXT_shadow_samplers = e.EXT_shadow_samplers && profile.shadowSamplers;
+  c.textureNpot = c.textureNpot && profile.textureNpot;
 
   dropExtension(c, profile.depthTexture, {"GL_OES_depth_texture", "GL_ANGLE_depth_texture"});
   dropExtension(c, profile.depth24, {"GL_OES_depth24"});
@@ -336,6 +341,7 @@ platform::DeviceCaps clampCaps(const platform::DeviceCaps& caps, const DevicePro
   dropExtension(c, profile.floatRenderable, {"GL_EXT_color_buffer_float"});
   dropExtension(c, profile.standardDerivatives, {"GL_OES_standard_derivatives"});
   dropExtension(c, profile.shadowSamplers, {"GL_EXT_shadow_samplers"});
+  dropExtension(c, profile.textureNpot, {"GL_OES_texture_npot"});
   // No ExtensionSupport boolean: the string is the only record of explicit-LOD lookups on ES.
   dropExtension(c, profile.textureLod, {"GL_EXT_shader_texture_lod", "GL_ARB_shader_texture_lod"});
   return c;

@@ -29,6 +29,9 @@ struct DeviceProfile {
        halfFloatRenderable = false, floatTexture = false, floatLinear = false,
        floatRenderable = false, fragmentHighp = false, standardDerivatives = false,
        shadowSamplers = false, textureLod = false;
+  // Full non-power-of-two textures (mips, repeat). Optional in the file: without the
+  // key it is the value of gl3 (core in ES 3.0 and GL 3.3; ES 2.0 needs OES_texture_npot).
+  bool textureNpot = false;
   std::optional<ShadowTier> preferredTier;  // the tier Auto picks when capability allows
   int shadowMapSize = 1024;
   std::string reason;       // why this profile prefers that tier (fill rate, bandwidth, ...)
@@ -45,7 +48,7 @@ glim::Result<std::vector<DeviceProfile>> parseDeviceProfiles(std::string_view te
                                                              std::string_view sourceName);
 
 // The real caps clamped to the profile, so every tier and fallback path can run on llvmpipe: ints take
-// the min, extension booleans (caps.ext.*) and renderable* and fragmentHighp are ANDed with the
+// the min, extension booleans (caps.ext.*), renderable*, textureNpot and fragmentHighp are ANDed with the
 // profile's. Extension names the profile takes away are also removed from caps.extensions, so
 // hasExtension() agrees. caps.api, the version and the strings are left as they are.
 platform::DeviceCaps clampCaps(const platform::DeviceCaps& caps, const DeviceProfile& profile);

@@ -126,7 +126,7 @@ platform::Api tierFeatureLevel(const platform::DeviceCaps& caps, const DevicePro
 }
 
 int samplerBudget(const platform::DeviceCaps& caps, const DeviceProfile* profile) {
-  const int level = tierFeatureLevel(caps, profile) == platform::Api::GL3 ? kGl3SamplerBudget : kGles2SamplerBudget;
+  const int level = platform::fragmentSamplerBudget(tierFeatureLevel(caps, profile));
   return std::max(0, std::min(level, caps.maxFragmentTextureUnits));
 }
 

@@ -55,10 +55,9 @@ const char* requestName(TierRequest);    // "auto", "esm", "hard", "static"
 std::optional<TierRequest> parseTierRequest(std::string_view);  // "auto","esm","hard","static"
 std::optional<ShadowTier> parseTierName(std::string_view);      // the tierName() strings
 
-// Sampler budget of a feature level: GLES2 8 (the ES 2.0 minimum, the iOS SGX value), GL3 16
-// (the GL 3.3 minimum of GL_MAX_TEXTURE_IMAGE_UNITS).
-constexpr int kGles2SamplerBudget = 8;
-constexpr int kGl3SamplerBudget = 16;
+// Sampler budget of a feature level (defined once, in platform/device_caps.h).
+constexpr int kGles2SamplerBudget = platform::kGles2FragmentSamplerBudget;
+constexpr int kGl3SamplerBudget = platform::kGl3FragmentSamplerBudget;
 
 // The feature level whose budget applies: GL3 when the context is GL3 and the profile (if any)
 // has a GL3 level, GLES2 otherwise.

@@ -280,7 +280,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const format::Level& level, c
 Status Renderer::Impl::upload() {
   const format::Level& L = data;
   const bool es2 = !gl3();
-  const bool npot = gl3() || settings.caps.hasExtension("GL_OES_texture_npot");
+  const bool npot = settings.caps.textureNpot;  // core in GL3; profiles clamp it
   // Meshes.
   meshes.resize(L.meshes.size());
   for (size_t mi = 0; mi < L.meshes.size(); ++mi) {
@@ -382,7 +382,7 @@ Status Renderer::Impl::upload() {
     if (gl3()) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels - 1));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mips ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    // ES 2.0 repeats only power-of-two textures (without OES_texture_npot).
+    // ES 2.0 repeats only power-of-two textures (without OES_texture_npot: caps.textureNpot).
     GLint wrap = (pot || npot) ? GL_REPEAT : GL_CLAMP_TO_EDGE;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);

@@ -27,7 +27,10 @@ Result<ViewSetup> setupView(const format::Level& level, const ViewRequest& reque
       return makeError("unknown device profile \"" + request.device + "\" (known: " + names + ")");
     }
   }
-  auto chosen = gfx::chooseFeatureLevel(v.profile, request.api);
+  std::optional<gfx::ProfileLevels> levels;
+  if (v.profile) levels = gfx::ProfileLevels{v.profile->name, v.profile->description, v.profile->gl3};
+  const gfx::ProfileLevels* profileLevels = levels ? &*levels : nullptr;
+  auto chosen = gfx::chooseFeatureLevel(profileLevels, request.api);
   if (!chosen) return chosen.error();
   platform::ContextOptions options;
   options.width = 16;
@@ -38,7 +41,7 @@ Result<ViewSetup> setupView(const format::Level& level, const ViewRequest& reque
   v.context = std::move(*context);
   v.realCaps = platform::queryDeviceCaps();
   v.caps = v.profile ? quality::clampCaps(v.realCaps, *v.profile) : v.realCaps;
-  auto resolved = gfx::resolveFeatureLevel(v.caps, v.profile, request.api);
+  auto resolved = gfx::resolveFeatureLevel(v.caps, profileLevels, request.api);
   if (!resolved) return resolved.error();
   v.level = *resolved;
   v.tier = quality::selectShadowTier(v.caps, v.profile, request.tier);
