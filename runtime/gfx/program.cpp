@@ -51,6 +51,58 @@ bool declaresSampler(const std::string& text) {
 
 }  // namespace
 
+void resolveLocations(Program& p) {
+  UniformLocations& u = p.locations_;
+  auto at = [&](const char* name) { return p.uniform(name); };
+  u.viewProj = at("u_viewProj");
+  u.model = at("u_model");
+  u.normalMatrix = at("u_normalMatrix");
+  u.posOrigin = at("u_posOrigin");
+  u.posExtent = at("u_posExtent");
+  u.uv0Xform = at("u_uv0Xform");
+  u.uv1Xform = at("u_uv1Xform");
+  u.cameraPos = at("u_cameraPos");
+  u.exposure = at("u_exposure");
+  u.baseColor = at("u_baseColor");
+  u.alphaCutoff = at("u_alphaCutoff");
+  u.emissive = at("u_emissive");
+  u.metalRough = at("u_metalRough");
+  u.normalScale = at("u_normalScale");
+  u.occlusionStrength = at("u_occlusionStrength");
+  const char* xforms[5] = {"u_txBase", "u_txMetalRough", "u_txNormal", "u_txOcclusion", "u_txEmissive"};
+  const char* slots[5] = {"u_baseColorTex", "u_metalRoughTex", "u_normalTex", "u_occlusionTex", "u_emissiveTex"};
+  for (int i = 0; i < 5; ++i) {
+    u.slotXform[i] = at(xforms[i]);
+    p.units_.slot[i] = p.samplerUnit(slots[i]);
+  }
+  u.lumaMax = at("u_lumaMax");
+  u.probeSh[0] = at("u_probeShR");
+  u.probeSh[1] = at("u_probeShG");
+  u.probeSh[2] = at("u_probeShB");
+  u.probeShadow = at("u_probeShadow");
+  u.sunDir = at("u_sunDir");
+  u.sunRadiance = at("u_sunRadiance");
+  u.dfSoftness = at("u_dfSoftness");
+  u.shadowMatrix = at("u_shadowMatrix");
+  u.shadowNormalOffset = at("u_shadowNormalOffset");
+  u.shadowParams = at("u_shadowParams");
+  u.shadowTexel = at("u_shadowTexel");
+  u.envInfo = at("u_envInfo");
+  u.envRoughness = at("u_envRoughness");
+  u.skyForward = at("u_skyForward");
+  u.skyRight = at("u_skyRight");
+  u.skyUp = at("u_skyUp");
+  u.step = at("u_step");
+  u.exponent = at("u_exponent");
+  SamplerUnits& t = p.units_;
+  t.lightmap0 = p.samplerUnit("u_lightmap0");
+  t.lightmap1 = p.samplerUnit("u_lightmap1");
+  t.environment = p.samplerUnit("u_environment");
+  t.shadowMap = p.samplerUnit("u_shadowMap");
+  t.skinLut = p.samplerUnit("u_skinLut");
+  t.source = p.samplerUnit("u_source");
+}
+
 GLint Program::uniform(const char* name) const {
   auto it = uniforms_.find(name);
   return it == uniforms_.end() ? -1 : it->second;
@@ -75,6 +127,7 @@ Result<std::unique_ptr<Program>> linkProgram(FeatureLevel level, ShaderKey key, 
   auto program = std::make_unique<Program>();
   program->program_ = ProgramName(glCreateProgram());
   program->key_ = key;
+  program->entries_ = std::string(vsName) + "|" + std::string(fsName);
   GLuint p = program->program_.get();
   glAttachShader(p, vs->get());
   glAttachShader(p, fs->get());
@@ -97,6 +150,10 @@ Result<std::unique_ptr<Program>> linkProgram(FeatureLevel level, ShaderKey key, 
   GLint count = 0;
   glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
   int units = 0;
+  // Sampler units are set with the program current, and no program is left current
+  // (restoring the previous one would be wrong where the caller deleted it). A
+  // gfx::StateCache user binds the program it got right after getting it, so the
+  // cache's idea of the current program is stale only between the two calls.
   glUseProgram(p);
   for (GLint i = 0; i < count; ++i) {
     char name[128] = {};
@@ -114,6 +171,7 @@ Result<std::unique_ptr<Program>> linkProgram(FeatureLevel level, ShaderKey key, 
     }
   }
   glUseProgram(0);
+  resolveLocations(*program);
   const int budget = fragmentSamplerBudget(level);
   if (units > budget)
     return makeError(what + ": " + std::to_string(units) + " active samplers, over the " + featureLevelName(level) +
@@ -121,12 +179,27 @@ Result<std::unique_ptr<Program>> linkProgram(FeatureLevel level, ShaderKey key, 
   return program;
 }
 
+ProgramCache::ProgramCache(FeatureLevel level, ShaderOptions options) : level_(level), options_(options) {
+  // In ProgramKind's order.
+  entries_ = {{"mesh.vert", "mesh.frag"}, {"fullscreen.vert", "sky.frag"}, {"fullscreen.vert", "esm_blur.frag"}};
+}
+
+Result<Program*> ProgramCache::get(ProgramKind kind, ShaderKey key) { return get(uint32_t(kind), key); }
+
 Result<Program*> ProgramCache::get(std::string_view vertexEntry, std::string_view fragmentEntry, ShaderKey key) {
-  std::string id = std::string(vertexEntry) + "|" + std::string(fragmentEntry) + "|" + std::to_string(key.bits);
+  uint32_t id = 0;
+  while (id < entries_.size() && (entries_[id].first != vertexEntry || entries_[id].second != fragmentEntry)) ++id;
+  if (id == entries_.size()) entries_.emplace_back(std::string(vertexEntry), std::string(fragmentEntry));
+  return get(id, key);
+}
+
+Result<Program*> ProgramCache::get(uint32_t entryId, ShaderKey key) {
+  const uint64_t id = (uint64_t(entryId) << 32) | key.bits;
   auto it = programs_.find(id);
   if (it != programs_.end()) return it->second.get();
   if (std::string problem = keyProblem(key, level_); !problem.empty())
     return makeError("shader permutation [" + describeKey(key) + "]: " + problem);
+  const auto& [vertexEntry, fragmentEntry] = entries_[entryId];
   auto vs = assembleShader(level_, ShaderStage::Vertex, vertexEntry, key, options_);
   if (!vs) return vs.error();
   auto fs = assembleShader(level_, ShaderStage::Fragment, fragmentEntry, key, options_);

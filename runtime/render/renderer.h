@@ -7,7 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "runtime/format/level.h"
 #include "runtime/gfx/feature_level.h"
 #include "runtime/gfx/program.h"
+#include "runtime/gfx/state_cache.h"
 #include "runtime/quality/shadow_tier.h"
 
 namespace glim::render {
@@ -68,6 +71,11 @@ struct ShadowProjection {
 ShadowProjection computeShadowProjection(const glm::vec3& sunDirection, const glm::vec3& cameraPosition, float radius,
                                          int mapSize, const glm::vec3& levelMin, const glm::vec3& levelMax);
 
+// Called after each pass of a frame ("shadow casters", "esm blur", "sky",
+// "opaque surfaces", "blended surfaces", "end of frame") with the state cache as
+// the pass left it: what tests compare with the GL state.
+using PassObserver = std::function<void(std::string_view pass, const gfx::StateCache& cache)>;
+
 class Renderer {
  public:
   // Uploads everything; the context that will draw must be current.
@@ -79,8 +87,9 @@ class Renderer {
   // Draws one frame into `framebuffer` (0 = the context's own) of width × height.
   Result<FrameStats> renderFrame(const CameraView& camera, int width, int height, GLuint framebuffer);
 
-  // Moves an instance (dynamic objects): transform is object -> world.
-  void setInstanceTransform(size_t instance, const glm::mat4& transform);
+  // Moves an instance (dynamic objects): transform is object -> world. An index
+  // past instanceCount() is an error naming both.
+  Status setInstanceTransform(size_t instance, const glm::mat4& transform);
   size_t instanceCount() const;
 
   const RenderSettings& settings() const;
@@ -89,6 +98,8 @@ class Renderer {
   std::vector<std::string> permutationReport() const;
   // The last frame's shadow projection (identity when the tier has no dynamic shadow).
   const ShadowProjection& shadowProjection() const;
+  // Sees every pass of the following frames (tests; empty: none).
+  void setPassObserver(PassObserver observer);
 
  private:
   Renderer();

@@ -332,7 +332,7 @@ int main(int argc, char** argv) {
     const gfx::ProgramCache& cache = c.view->renderer->programs();
     c.programs = cache.size();
     for (const auto& [id, prog] : cache.programs()) {
-      std::string entry = id.substr(0, id.rfind('|'));
+      std::string entry = prog->entries();
       entry.replace(entry.find('|'), 1, " + ");  // "mesh.vert + mesh.frag" (markdown-safe)
       c.permutations.emplace_back(entry + " [" + gfx::describeKey(prog->key()) + "]", prog->samplerCount());
       c.maxSamplers = std::max(c.maxSamplers, prog->samplerCount());

@@ -15,8 +15,13 @@ glim_add_test(test_render
   shadow_quality_test.cpp
   cooked_sample.cpp
   tiers_sample_test.cpp
-  plan_permutations_test.cpp)
+  plan_permutations_test.cpp
+  state_cache_test.cpp)
 target_link_libraries(test_render PRIVATE glim_render glim_bake glim_pack glim_report glim_format glim_quality glim_glm
   PkgConfig::OIIO)
 # The sample tests run these programs from the same bin/ folder.
 add_dependencies(test_render glim-make-sample glimcook glim-tiers)
+
+# render::drawKey and its helpers, no GL.
+glim_add_test(test_draw_key draw_key_test.cpp)
+target_link_libraries(test_draw_key PRIVATE glim_render)

@@ -114,12 +114,12 @@ struct WithWithout {
 Result<WithWithout> renderWithWithout(render::ViewSetup& view, const render::CameraView& cam) {
   const size_t dyn = dynamicInstance(*tierLevel());
   WithWithout r;
-  view.renderer->setInstanceTransform(dyn, bakedTransform());
+  if (Status s = view.renderer->setInstanceTransform(dyn, bakedTransform()); !s) return s.error();
   auto a = renderRgb(view, cam);
   if (!a) return a.error();
-  view.renderer->setInstanceTransform(dyn, awayTransform());
+  if (Status s = view.renderer->setInstanceTransform(dyn, awayTransform()); !s) return s.error();
   auto b = renderRgb(view, cam);
-  view.renderer->setInstanceTransform(dyn, bakedTransform());
+  if (Status s = view.renderer->setInstanceTransform(dyn, bakedTransform()); !s) return s.error();
   if (!b) return b.error();
   r.with = std::move(*a);
   r.without = std::move(*b);
@@ -420,9 +420,9 @@ TEST_F(ShadowQuality, TexelSnappingKeepsTheShadowFixedWhileTheCameraMoves) {
   // changes shadow pixels on the ground away from the box itself.
   const size_t dyn = dynamicInstance(level);
   const glm::mat4 shifted = glm::translate(bakedTransform(), 0.5f * texel * right);
-  view->renderer->setInstanceTransform(dyn, shifted);
+  ASSERT_TRUE(view->renderer->setInstanceTransform(dyn, shifted).ok());
   auto moved = renderRgb(*view, base);
-  view->renderer->setInstanceTransform(dyn, bakedTransform());
+  ASSERT_TRUE(view->renderer->setInstanceTransform(dyn, bakedTransform()).ok());
   ASSERT_TRUE(moved.ok());
   size_t changed = 0;
   const Box b0 = dynamicBox(bakedTransform()), b1 = dynamicBox(shifted);

@@ -87,10 +87,11 @@ Result<TierFrames> renderTier(gfx::FeatureLevel api, TierRequest request) {
   f.tier = view->tier;
   auto with = renderRgb(*view, *cam);
   if (!with) return with.error();
-  for (size_t i = 0; i < level.instances.size(); ++i)
-    if (level.instances[i].lighting == format::InstanceLighting::Dynamic)
-      view->renderer->setInstanceTransform(
-          i, glm::translate(glm::mat4(1.0f), kAway) * instanceTransform(level.instances[i]));
+  for (size_t i = 0; i < level.instances.size(); ++i) {
+    if (level.instances[i].lighting != format::InstanceLighting::Dynamic) continue;
+    const glm::mat4 away = glm::translate(glm::mat4(1.0f), kAway) * instanceTransform(level.instances[i]);
+    if (Status s = view->renderer->setInstanceTransform(i, away); !s) return s.error();
+  }
   auto without = renderRgb(*view, *cam);
   if (!without) return without.error();
   f.with = std::move(*with);

@@ -3,7 +3,7 @@
 // tier (lightmap + static shadow + ESM or hard dynamic shadow); the LUT
 // permutation links where a sampler is left (static-only tier) and is over
 // budget, refused by the program cache, where not (the renderer then drops the
-// LUT first, Renderer::Impl::trimToBudget).
+// LUT first, render::trimToBudget in runtime/render/draw_key.h).
 #include <memory>
 #include <string>
 
