@@ -23,7 +23,7 @@ std::string num(double v) {  // three significant digits
   return b;
 }
 
-std::string texelCount(double v) {  // whole texels, or three digits below 100
+std::string figure(double v) {  // whole units from 100 on, else three significant digits
   if (v < 100.0) return num(v);
   char b[32];
   std::snprintf(b, sizeof b, "%.0f", v);
@@ -141,8 +141,8 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
     }
     const InstanceExtent e = measureInstance(scene, inst);
     const double texels = e.area * T * T, width = e.extents[1] * T;
-    const std::string size = num(e.area) + " m² (" + texelCount(texels) + " texels at " + density + "), " +
-                             num(e.extents[1]) + " m across";
+    const std::string size = figure(e.area) + " m² (" + figure(texels) + " texels at " + density + "), " +
+                             figure(e.extents[1]) + " m across";
     if (forced) {
       why[i] = std::string(where) + " extras.glim.lightmap is true; " + size;
       choice[i] = Choice::Lightmap;

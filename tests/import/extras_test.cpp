@@ -202,6 +202,24 @@ TEST(GlimExtras, LightmapAndUnwrapOnMeshesAndNodes) {
   ASSERT_EQ(s.instances.size(), 1u);
   EXPECT_EQ(s.instances[0].lightmap, std::optional<bool>(false));
   EXPECT_TRUE(s.warnings.empty());
+  // glimcook inspect shows each instance's choice and why.
+  auto cli = runGlimcook("inspect " + writeQuad(dir, q) + " --json");
+  ASSERT_EQ(cli.exitCode, 0) << cli.output;
+  json lighting = json::parse(cli.output)["instanceLighting"];
+  ASSERT_EQ(lighting.size(), 1u);
+  EXPECT_EQ(lighting[0]["lighting"], "probes");
+  EXPECT_NE(lighting[0]["reason"].get<std::string>().find("the node's extras.glim.lightmap is false"), std::string::npos);
+  q = makeQuad();
+  cli = runGlimcook("inspect " + writeQuad(dir, q) + " --json --texels-per-meter 16");
+  ASSERT_EQ(cli.exitCode, 0) << cli.output;
+  lighting = json::parse(cli.output)["instanceLighting"];
+  EXPECT_EQ(lighting[0]["lighting"], "lightmap");
+  EXPECT_NE(lighting[0]["reason"].get<std::string>().find("authored lightmap UVs (TEXCOORD_1): lightmapped"), std::string::npos)
+      << lighting[0]["reason"];
+  cli = runGlimcook("inspect " + writeQuad(dir, q) + " --lightmap-min-texels 100");
+  ASSERT_EQ(cli.exitCode, 0) << cli.output;
+  EXPECT_NE(cli.output.find("probes - small: 1 m² (16 texels at 4 texels/m)"), std::string::npos) << cli.output;
+  EXPECT_EQ(runGlimcook("inspect " + writeQuad(dir, q) + " --unwrap sometimes").exitCode, 1);
   q = makeQuad();
   q.doc["meshes"][0]["extras"]["glim"] = json::parse(R"({"unwrap": "yes"})");
   EXPECT_NE(importError(dir, q).find("quad.gltf: /meshes/0/extras/glim/unwrap: not true or false"), std::string::npos);
