@@ -84,7 +84,5 @@ enable_testing()
 set(GLIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Third-party test assets (optional)")
 
 foreach(dir platform runtime shaders_gles2 shaders_gl3 cooker samples tests)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -6,7 +6,7 @@
 // each texel instead is worse for point samples (2e-4). The remaining worst case is
 // a kink aligned with the texel grid (a cosine lobe about a cube axis or diagonal:
 // (h²/24)·jump, 3e-4 at N = 32, against ≤ 4e-5 for generic lobes);
-// tests/capture/test_cube_sh.cpp measures each case.
+// tests/capture/cube_sh_test.cpp measures each case.
 #pragma once
 
 #include <array>

@@ -3,7 +3,7 @@
 // sees is the caller's business (a RadianceFn: sky on a miss, the current pass's
 // outgoing radiance on a hit), so one backend serves every radiosity pass and the
 // probes. Backends: rays through Embree (embree_capture.h); a GL raster backend,
-// as the engine notes bake on the GPU, can come later behind this interface.
+// rendering cube maps on the GPU, as docs/bake.md "Capture" describes, can come later behind this interface.
 #pragma once
 
 #include <cstdint>
@@ -47,7 +47,7 @@ using RadianceFn = std::function<glm::vec3(const SurfaceHit& hit, const glm::vec
 
 // How a point's directions are chosen (docs/bake.md "Capture").
 enum class CaptureSampler : uint8_t {
-  // One ray per texel of an N×N-per-face cube map (the engine notes' capture), weighted by
+  // One ray per texel of an N×N-per-face cube map (the cube-map capture of docs/bake.md), weighted by
   // Y_i × the texel's solid angle; `jitter` moves each ray to a seeded spot in its texel.
   Cube,
   // Stratified hemisphere about the point's normal, importance-sampled for L1 irradiance:

@@ -8,10 +8,8 @@
 
 #include "cooker/envmap/prefilter_sky.h"
 #include "cooker/pack/mip_chain.h"
-#if GLIM_PACK_HAS_SKIN
 #include "cooker/skin/mesh_curvature.h"
 #include "cooker/skin/runtime_lut.h"
-#endif
 #include "cooker/pack/split_primitive.h"
 #include "cooker/pack/target_profile.h"
 
@@ -134,7 +132,6 @@ class ScenePacker {
   // one texture shared by every SKIN record (one profile for all skin materials).
   void skinLut() {
     if (level_.skins.empty()) return;
-#if GLIM_PACK_HAS_SKIN
     const cook::skin::RuntimeLut lut = cook::skin::buildRuntimeDirectLut(cook::skin::dEonLuebkeProfile());
     Texture t;
     t.name = "skin_direct_lut";
@@ -146,7 +143,6 @@ class ScenePacker {
     const auto index = static_cast<uint32_t>(level_.textures.size());
     level_.textures.push_back(std::move(t));
     for (SkinProfile& s : level_.skins) s.lutTexture = index;
-#endif
   }
 
   Status meshes() {
@@ -218,13 +214,9 @@ class ScenePacker {
     if (p.material < 0 || static_cast<size_t>(p.material) >= scene_.materials.size()) return {};
     const auto& skin = scene_.materials[static_cast<size_t>(p.material)].skin;
     if (!skin || !opts_.skin) return {};
-#if GLIM_PACK_HAS_SKIN
     auto c = cook::skin::computeSkinCurvature(p, *skin, what);
     if (c) return std::move(*c);
     warn(what + ": no skin curvature: " + c.message());
-#else
-    warn(what + ": no skin curvature: this build has no cooker/skin");
-#endif
     return {};
   }
 

@@ -1,4 +1,4 @@
-// Radiosity by cube-map capture, as the engine notes bake (DESIGN.md "Radiosity"):
+// Radiosity by cube-map capture (docs/bake.md "Passes"):
 //   pass 1 sees only emissive things — sky, emissive materials, sphere/box lights —
 //          plus the static point/spot lights' direct term (analytic);
 //   pass 2 sees surfaces lit by the analytic lights (with visibility) and by pass 1;

@@ -19,7 +19,7 @@ struct FitOptions {
   // Fit grid: the union of radii uniform in r over [2, 16] mm and radii
   // uniform in the curvature parameter (dense at small r, where the terms
   // bend most), by N.L uniform over [-1, 1]. The defaults (0.5 mm, 0.05)
-  // contain the grid DESIGN.md quotes errors on.
+  // contain the grid of the hand fit's quoted errors (docs/skin.md).
   int radii = 29;
   int curvatureRadii = 33;
   int ndotls = 41;

@@ -10,7 +10,7 @@
 
 namespace glim::cook::skin {
 
-// Glim: 2D-normalised Gaussians e^{-d^2/2v} / (2 pi v), ring over +-pi (DESIGN.md "Skin").
+// Glim: 2D-normalised Gaussians e^{-d^2/2v} / (2 pi v), ring over +-pi (docs/skin.md "Profile").
 // Penner: 1D-normalised Gaussians e^{-d^2/2v'} / sqrt(2 pi v') with v' = 1.414 v and a
 // ring over +-pi/2, as in GPU Pro 2's appendix; the seed's hand fit was made in it.
 enum class SkinConvention { Glim, Penner };

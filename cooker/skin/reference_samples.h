@@ -16,7 +16,7 @@ struct SampleGrid {
   std::vector<double> ndotl;    // N.L values in [-1, 1]
 };
 
-// The grid DESIGN.md quotes the hand fit's errors on: r = 2, 3, ..., 16 mm and
+// The grid the hand fit's quoted errors are on (docs/skin.md "The hand fit against its quoted numbers"): r = 2, 3, ..., 16 mm and
 // 21 values of N.L (-1, -0.9, ..., 1).
 SampleGrid designErrorGrid();
 

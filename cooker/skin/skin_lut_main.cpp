@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
 
     const ReferenceSamples design = sampleReference(profile, conv, designErrorGrid());
     summary += "## " + tag + " convention\n\n";
-    summary += errorTable("r = 2, 3, ..., 16 mm x 21 N.L (DESIGN.md's grid)",
+    summary += errorTable("r = 2, 3, ..., 16 mm x 21 N.L (the hand fit's quoted grid, docs/skin.md)",
                           measureApproximationError(hand, design),
                           measureApproximationError(fitted, design));
     summary += errorTable("the LUT grid: " + std::to_string(lut.grid.radiiMm.size()) +

@@ -1,2 +1,2 @@
-glim_add_test(test_atlas test_atlas.cpp)
+glim_add_test(test_atlas atlas_test.cpp)
 target_link_libraries(test_atlas PRIVATE glim_atlas)

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/radiosity/radiosity.h"

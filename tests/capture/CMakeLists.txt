@@ -1,2 +1,2 @@
-glim_add_test(test_capture test_cube_sh.cpp test_embree_capture.cpp)
+glim_add_test(test_capture cube_sh_test.cpp embree_capture_test.cpp)
 target_link_libraries(test_capture PRIVATE glim_capture)

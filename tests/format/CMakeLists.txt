@@ -3,11 +3,12 @@ glim_add_library(glim_format_testkit sample_levels.cpp file_patch.cpp)
 target_link_libraries(glim_format_testkit PUBLIC glim_format)
 
 foreach(t roundtrip quantise corrupt write pack)
-  glim_add_test(test_format_${t} ${t}_test.cpp)
+  if(t STREQUAL corrupt)
+    # One case runs glimcook verify on the corrupted files.
+    glim_add_test(test_format_${t} ${t}_test.cpp FILTER -FormatCorrupt.GlimcookVerify*)
+    glim_test_group(test_format_${t} FILTER FormatCorrupt.GlimcookVerify* LABELS bake)
+  else()
+    glim_add_test(test_format_${t} ${t}_test.cpp)
+  endif()
   target_link_libraries(test_format_${t} PRIVATE glim_format_testkit glim_pack)
 endforeach()
-
-if(GLIM_BENCHMARKS)
-  glim_add_executable(bench_format_read read_benchmark.cpp)
-  target_link_libraries(bench_format_read PRIVATE glim_format_testkit glim_level_writer benchmark::benchmark)
-endif()

@@ -17,4 +17,5 @@ foreach(asset khronos/Box/glTF-Binary/Box.glb khronos/BoxTextured/glTF-Binary/Bo
   endif()
 endforeach()
 add_test(NAME fuzz_import_replay COMMAND fuzz_import_replay ${replay_inputs} --mutations=400)
-set_tests_properties(fuzz_import_replay PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(fuzz_import_replay PROPERTIES TIMEOUT 300)
+glim_label_test(fuzz_import_replay fuzz)

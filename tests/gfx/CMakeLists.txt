@@ -4,5 +4,5 @@
 glim_add_test(test_gfx_shaders shader_validate_test.cpp key_budget_test.cpp)
 target_link_libraries(test_gfx_shaders PRIVATE glim_gfx)
 
-glim_add_test(test_gfx_programs program_link_test.cpp)
+glim_add_test(test_gfx_programs program_link_test.cpp LABELS gl)
 target_link_libraries(test_gfx_programs PRIVATE glim_gfx glim_platform_test_support)

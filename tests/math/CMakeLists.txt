@@ -1,2 +1,2 @@
-glim_add_test(test_math_lightmap_codec test_sh.cpp test_lightmap_codec.cpp)
+glim_add_test(test_math_lightmap_codec sh_test.cpp lightmap_codec_test.cpp)
 target_link_libraries(test_math_lightmap_codec PRIVATE glim_glm)

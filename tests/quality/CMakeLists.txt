@@ -6,5 +6,7 @@ glim_add_test(test_quality
   profile_test.cpp
   clamp_test.cpp
   esm_test.cpp
-  real_caps_test.cpp)
+  real_caps_test.cpp
+  FILTER -RealCaps.*)
+glim_test_group(test_quality FILTER RealCaps.* LABELS gl)
 target_link_libraries(test_quality PRIVATE glim_quality glim_math)

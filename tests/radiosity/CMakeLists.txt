@@ -1,2 +1,2 @@
-glim_add_test(test_radiosity test_radiosity.cpp)
+glim_add_test(test_radiosity radiosity_test.cpp LABELS bake)
 target_link_libraries(test_radiosity PRIVATE glim_radiosity)

@@ -8,7 +8,7 @@
 # with GLIM_UPDATE_GOLDENS=1 (golden_test.cpp says how they were made).
 glim_add_test(test_render
   image_compare.cpp
-  test_level.cpp
+  tier_level.cpp
   image_compare_test.cpp
   tier_selection_test.cpp
   golden_test.cpp
@@ -16,7 +16,11 @@ glim_add_test(test_render
   cooked_sample.cpp
   tiers_sample_test.cpp
   plan_permutations_test.cpp
-  state_cache_test.cpp)
+  state_cache_test.cpp
+  LABELS gl bake FILTER -*Golden*:ImageCompare.*)
+# The golden images (and the comparison they use, which needs no GL).
+glim_test_group(test_render FILTER *Golden* LABELS golden gl)
+glim_test_group(test_render FILTER ImageCompare.* LABELS golden unit)
 target_link_libraries(test_render PRIVATE glim_render glim_bake glim_pack glim_report glim_format glim_quality glim_glm
   PkgConfig::OIIO)
 # The sample tests run these programs from the same bin/ folder.

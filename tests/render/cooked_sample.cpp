@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "runtime/format/reader.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 

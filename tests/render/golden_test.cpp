@@ -29,7 +29,7 @@
 #include <ostream>
 
 #include "tests/render/image_compare.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "tests/render/image_compare.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

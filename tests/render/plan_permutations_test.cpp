@@ -4,10 +4,11 @@
 // dynamic-shadow permutations back.
 #include <gtest/gtest.h>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/fast_bake.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "runtime/render/view_setup.h"
-#include "test_level.h"
+#include "tier_level.h"
 
 namespace {
 
@@ -20,15 +21,6 @@ cook::Scene emissiveRoom() {
   test::addGround(s, 4.0f, grey);
   test::addBox(s, {-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false, lamp);
   return s;
-}
-
-cook::BakeOptions fast() {
-  cook::BakeOptions o;
-  o.cubeResolution = 8;
-  o.bounces = 1;
-  o.texelsPerMeter = 2.0f;
-  o.shadowMapResolution = 512;
-  return o;
 }
 
 // Every feature named by the programs a frame compiled.
@@ -52,7 +44,7 @@ TEST(PlanPermutations, ALevelCompilesOnlyWhatItsPlanBaked) {
     std::string why;
     if (!test::haveContext(gfx::contextApi(api), &why)) GTEST_SKIP() << "no context: " << why;
     cook::BakeReport report;
-    auto level = cook::bakeLevel(emissiveRoom(), fast(), report);
+    auto level = cook::bakeLevel(emissiveRoom(), glim::test::fastBakeOptions(), report);
     ASSERT_TRUE(level.ok()) << level.message();
     for (cook::Effect e : {cook::Effect::StaticShadow, cook::Effect::Skin, cook::Effect::Environment,
                            cook::Effect::Probes, cook::Effect::DynamicShadow})
@@ -73,7 +65,7 @@ TEST(PlanPermutations, ALevelCompilesOnlyWhatItsPlanBaked) {
     dyn.dynamic = true;
     dyn.transform[3] = glm::vec4(1.5f, 0, 1.5f, 1);
     withSun.instances.push_back(dyn);
-    auto sunLevel = cook::bakeLevel(withSun, fast(), report);
+    auto sunLevel = cook::bakeLevel(withSun, glim::test::fastBakeOptions(), report);
     ASSERT_TRUE(sunLevel.ok()) << sunLevel.message();
     EXPECT_TRUE(report.plan.on(cook::Effect::DynamicShadow));
     const std::string sunDrawn = drawnFeatures(*sunLevel, api);

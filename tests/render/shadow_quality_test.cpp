@@ -19,7 +19,7 @@
 
 #include "runtime/quality/device_profile.h"
 #include "tests/render/image_compare.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

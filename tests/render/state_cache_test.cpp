@@ -15,7 +15,7 @@
 #include "platform/gl.h"
 #include "runtime/gfx/state_cache.h"
 #include "runtime/render/pass_states.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

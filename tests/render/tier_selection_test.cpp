@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "runtime/quality/device_profile.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

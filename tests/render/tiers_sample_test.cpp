@@ -23,7 +23,7 @@
 
 #include "tests/render/cooked_sample.h"
 #include "tests/render/image_compare.h"
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 namespace glim::test {
 namespace {

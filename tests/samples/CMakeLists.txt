@@ -9,13 +9,12 @@ glim_add_test(test_samples_courtyard
   courtyard_content_test.cpp
   lightmap_uv_test.cpp
   draco_variant_test.cpp
-  cli_test.cpp)
+  cli_test.cpp
+  LABELS bake)
 target_link_libraries(test_samples_courtyard PRIVATE glim_make_sample glim_tinygltf glim_glm)
 add_dependencies(test_samples_courtyard glim-make-sample)
 
 # Importing both files needs the importer (and the cooker's skin curvature).
-if(TARGET glim_import AND TARGET glim_skin)
-  glim_add_test(test_samples_import generated_sample.cpp import_test.cpp)
-  target_link_libraries(test_samples_import PRIVATE glim_make_sample glim_import glim_skin glim_tinygltf glim_glm)
-  add_dependencies(test_samples_import glim-make-sample)
-endif()
+glim_add_test(test_samples_import generated_sample.cpp import_test.cpp LABELS bake)
+target_link_libraries(test_samples_import PRIVATE glim_make_sample glim_import glim_skin glim_tinygltf glim_glm)
+add_dependencies(test_samples_import glim-make-sample)

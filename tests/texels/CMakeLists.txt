@@ -1,2 +1,2 @@
-glim_add_test(test_texels test_texels.cpp)
+glim_add_test(test_texels texels_test.cpp)
 target_link_libraries(test_texels PRIVATE glim_texels)

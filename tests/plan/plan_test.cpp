@@ -13,7 +13,8 @@
 
 #include <libxml/parser.h>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/fast_bake.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/bake/estimate.h"
 #include "cooker/bake/sweep.h"
@@ -58,17 +59,6 @@ void addDynamic(Scene& s, glm::vec3 at) {
   s.instances.push_back(dyn);
 }
 
-BakeOptions fast() {
-  BakeOptions o;
-  o.cubeResolution = 8;
-  o.bounces = 1;
-  o.texelsPerMeter = 2.0f;
-  o.shadowMapResolution = 512;
-  o.pack.environmentSize = 16;
-  o.pack.environmentSamples = 64;
-  return o;
-}
-
 struct Baked {
   format::Level level;
   BakeReport report;
@@ -96,18 +86,18 @@ std::string metaValue(const format::Level& l, const std::string& key) {
 TEST(Plan, ASceneWithoutEmittersSkipsTheEmissivePass) {
   Scene s = baseScene();
   addSun(s);
-  auto plan = planBake(s, fast());
+  auto plan = planBake(s, glim::test::fastBakeOptions());
   ASSERT_TRUE(plan.ok()) << plan.message();
   EXPECT_FALSE(plan->on(Effect::EmissivePass));
   EXPECT_NE((*plan)[Effect::EmissivePass].reason.find("nothing emits"), std::string::npos);
   EXPECT_TRUE(plan->on(Effect::DirectLight));
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   EXPECT_EQ(b.report.work.emissiveRays, 0u);
   EXPECT_GT(b.report.work.bounceRays, 0u) << "the sun's bounce still runs";
   for (const PassReport& p : b.report.passes) EXPECT_NE(p.pass, 1);
   // With a sky it runs.
   addSky(s);
-  Baked lit = bake(s, fast());
+  Baked lit = bake(s, glim::test::fastBakeOptions());
   EXPECT_GT(lit.report.work.emissiveRays, 0u);
 }
 
@@ -115,18 +105,18 @@ TEST(Plan, WithoutADirectionalLightNoDistanceFieldAndNoShadowMap) {
   Scene s = baseScene();
   addSky(s);
   addDynamic(s, {2, 0, 2});
-  auto plan = planBake(s, fast());
+  auto plan = planBake(s, glim::test::fastBakeOptions());
   ASSERT_TRUE(plan.ok());
   EXPECT_FALSE(plan->on(Effect::StaticShadow));
   EXPECT_NE((*plan)[Effect::StaticShadow].reason.find("no directional light"), std::string::npos);
   EXPECT_FALSE(plan->on(Effect::DynamicShadow));
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   EXPECT_EQ(b.report.work.shadowMapTexels, 0u);
   EXPECT_EQ(b.report.work.distanceFieldTexels, 0u);
   EXPECT_FALSE(b.level.hasStaticShadow) << "no SSHD section";
   EXPECT_FALSE(b.level.meta.bakedEffects & format::kBakedStaticShadow);
   addSun(s);
-  Baked sun = bake(s, fast());
+  Baked sun = bake(s, glim::test::fastBakeOptions());
   EXPECT_GT(sun.report.work.shadowMapTexels, 0u);
   EXPECT_GT(sun.report.work.distanceFieldTexels, 0u);
   EXPECT_TRUE(sun.level.meta.bakedEffects & format::kBakedStaticShadow);
@@ -135,11 +125,11 @@ TEST(Plan, WithoutADirectionalLightNoDistanceFieldAndNoShadowMap) {
 TEST(Plan, WithoutDynamicOrProbeLitContentNoProbes) {
   Scene s = baseScene();
   addSky(s);
-  auto plan = planBake(s, fast());
+  auto plan = planBake(s, glim::test::fastBakeOptions());
   ASSERT_TRUE(plan.ok());
   EXPECT_FALSE(plan->on(Effect::Probes));
   EXPECT_NE((*plan)[Effect::Probes].reason.find("no dynamic or probe-lit"), std::string::npos);
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   EXPECT_EQ(b.report.work.probes, 0u);
   EXPECT_EQ(b.report.work.probeRays, 0u);
   EXPECT_TRUE(b.level.probeGrids.empty());
@@ -149,17 +139,17 @@ TEST(Plan, WithoutDynamicOrProbeLitContentNoProbes) {
 TEST(Plan, WithoutSkinNoSkinSectionAndWithSkinOne) {
   Scene s = baseScene();
   addSky(s);
-  Baked plain = bake(s, fast());
+  Baked plain = bake(s, glim::test::fastBakeOptions());
   EXPECT_TRUE(plain.level.skins.empty());
   EXPECT_EQ(plain.report.work.skinRecords, 0u);
   EXPECT_FALSE(plain.report.plan.on(Effect::Skin));
   s.materials[0].skin = SkinParams{};
-  Baked skin = bake(s, fast());
+  Baked skin = bake(s, glim::test::fastBakeOptions());
   EXPECT_TRUE(skin.report.plan.on(Effect::Skin));
   EXPECT_EQ(skin.report.work.skinRecords, 1u);
   EXPECT_TRUE(skin.level.meta.bakedEffects & format::kBakedSkin);
   // Forced off: the skin material is packed as a plain one.
-  BakeOptions off = fast();
+  BakeOptions off = glim::test::fastBakeOptions();
   off.effects[size_t(Effect::Skin)] = EffectMode::Off;
   Baked noSkin = bake(s, off);
   EXPECT_TRUE(noSkin.level.skins.empty());
@@ -172,12 +162,12 @@ TEST(Plan, WithoutLightmappedInstancesNoLightmap) {
   for (Mesh& m : s.meshes)
     for (Primitive& p : m.primitives) p.uv1.clear();
   for (Instance& i : s.instances) i.lightmapped = false;
-  auto plan = planBake(s, fast());
+  auto plan = planBake(s, glim::test::fastBakeOptions());
   ASSERT_TRUE(plan.ok());
   EXPECT_FALSE(plan->on(Effect::Lightmap));
   EXPECT_NE((*plan)[Effect::Lightmap].reason.find("TEXCOORD_1"), std::string::npos);
   EXPECT_TRUE(plan->on(Effect::Probes)) << "the static meshes are probe-lit";
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   EXPECT_EQ(b.report.work.lightmapTexels, 0u);
   EXPECT_EQ(b.report.work.emissiveRays + b.report.work.bounceRays, 0u);
   EXPECT_TRUE(b.level.lightmapPages.empty());
@@ -188,7 +178,7 @@ TEST(Plan, WithoutLightmappedInstancesNoLightmap) {
 TEST(Plan, WithoutASkyNoEnvironment) {
   Scene s = baseScene();
   addSun(s);
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   EXPECT_FALSE(b.report.plan.on(Effect::Environment));
   EXPECT_FALSE(b.level.hasEnvironment);
   EXPECT_EQ(b.report.work.environmentTexels, 0u);
@@ -199,7 +189,7 @@ TEST(Plan, EveryDecisionAgreesWithTheWorkTheBakeDid) {
   addSky(s);
   addSun(s);
   addDynamic(s, {2, 0, 2});
-  Baked b = bake(s, fast());
+  Baked b = bake(s, glim::test::fastBakeOptions());
   const BakePlan& p = b.report.plan;
   const BakeWork& w = b.report.work;
   EXPECT_EQ(p.on(Effect::Lightmap), w.lightmapTexels > 0);
@@ -220,7 +210,7 @@ TEST(Plan, ForcedProbesOverAnEmptyVolumeMatchAScenePlacedThere) {
   // exactly the volume that forcing them on places: the grids are identical.
   Scene s = baseScene();
   addSky(s);
-  BakeOptions o = fast();
+  BakeOptions o = glim::test::fastBakeOptions();
   o.effects[size_t(Effect::Probes)] = EffectMode::On;
   Baked forced = bake(s, o);
   ASSERT_FALSE(forced.level.probeGrids.empty());
@@ -235,7 +225,7 @@ TEST(Plan, ForcedProbesOverAnEmptyVolumeMatchAScenePlacedThere) {
   Instance dyn2 = dyn;
   dyn2.mesh = 1;
   needs.instances.push_back(dyn2);
-  Baked natural = bake(needs, fast());
+  Baked natural = bake(needs, glim::test::fastBakeOptions());
   ASSERT_EQ(natural.level.probeGrids.size(), forced.level.probeGrids.size());
   EXPECT_EQ(natural.level.probeGrids, forced.level.probeGrids);
   // Above the ground the probes see the sky: only those inside the box are invalid.
@@ -248,7 +238,7 @@ TEST(Plan, ForcedProbesOverAnEmptyVolumeMatchAScenePlacedThere) {
 TEST(Plan, ForcingAnImpossibleEffectOnIsAnErrorNamingIt) {
   Scene s = baseScene();  // no sun, no sky, no skin
   for (Effect e : {Effect::StaticShadow, Effect::Skin, Effect::Environment}) {
-    BakeOptions o = fast();
+    BakeOptions o = glim::test::fastBakeOptions();
     o.effects[size_t(e)] = EffectMode::On;
     auto plan = planBake(s, o);
     ASSERT_FALSE(plan.ok()) << effectName(e);
@@ -259,7 +249,7 @@ TEST(Plan, ForcingAnImpossibleEffectOnIsAnErrorNamingIt) {
 TEST(Plan, ForcingTheEmissivePassOffLeavesTheSkyOut) {
   Scene s = baseScene();
   addSky(s);
-  BakeOptions o = fast();
+  BakeOptions o = glim::test::fastBakeOptions();
   o.effects[size_t(Effect::EmissivePass)] = EffectMode::Off;
   Baked b = bake(s, o);
   EXPECT_EQ(b.report.work.emissiveRays, 0u);
@@ -272,8 +262,8 @@ TEST(Plan, JsonIsStable) {
   addSky(s);
   addSun(s);
   addDynamic(s, {2, 0, 2});
-  auto a = planBake(s, fast());
-  auto b = planBake(s, fast());
+  auto a = planBake(s, glim::test::fastBakeOptions());
+  auto b = planBake(s, glim::test::fastBakeOptions());
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a->json(), b->json());
   auto ea = estimateBake(s, *a, format::Target::Pc, 1e6);
@@ -351,14 +341,14 @@ TEST(BakeTargets, OneBakePackedPerTargetEqualsSingleTargetBakes) {
   addDynamic(s, {2, 0, 2});
   const std::vector<format::Target> targets = {format::Target::Ios, format::Target::Mac, format::Target::Pc};
   std::vector<BakeReport> reports;
-  auto levels = bakeLevels(s, fast(), targets, reports);
+  auto levels = bakeLevels(s, glim::test::fastBakeOptions(), targets, reports);
   ASSERT_TRUE(levels.ok()) << levels.message();
   ASSERT_EQ(levels->size(), 3u);
   EXPECT_FALSE(reports[0].sharedLighting);
   EXPECT_TRUE(reports[1].sharedLighting && reports[2].sharedLighting) << "the small atlas fits every target's page";
   EXPECT_EQ(reports[1].work.bounceRays, 0u);
   for (size_t t = 0; t < targets.size(); ++t) {
-    BakeOptions one = fast();
+    BakeOptions one = glim::test::fastBakeOptions();
     one.pack.target = targets[t];
     Baked single = bake(s, one);
     auto multi = pack::encodeLevel((*levels)[t]);
@@ -426,7 +416,7 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
   addSun(s);
   addDynamic(s, {2, 0, 2});
   SweepOptions so;
-  so.base = fast();
+  so.base = glim::test::fastBakeOptions();
   // The reference's own settings but for the cube resolution: its row must come out exact.
   so.base.quality = BakeQuality::High;
   so.base.bounces = -1;

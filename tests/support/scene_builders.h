@@ -1,7 +1,9 @@
-// Small scenes built in code for the bake tests: boxes made of lightmapped faces.
+// Small scenes built in code for the tests and benchmarks: boxes made of lightmapped faces, ground
+// quads, occluders.
 #pragma once
 
 #include <array>
+#include <utility>
 
 #include "cooker/import/scene.h"
 
@@ -82,13 +84,16 @@ inline void addGround(cook::Scene& s, float h, int material) {
   s.instances.push_back(inst);
 }
 
-// A closed box with outward faces and no lightmap UVs: an occluder, not lightmapped.
-inline void addSolidBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi) {
+// A closed box [lo, hi] with no normals and no lightmap UVs, not lightmapped: faces outward (a solid
+// occluder) or inward (inside = front).
+inline void addClosedBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi, bool inward) {
   cook::Primitive p;
   for (int z = 0; z < 2; ++z)
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 2; ++x) p.positions.push_back({x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z});
   p.indices = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
+  if (inward)
+    for (size_t t = 0; t < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
   cook::Mesh m;
   m.primitives.push_back(p);
   s.meshes.push_back(m);
@@ -96,5 +101,8 @@ inline void addSolidBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi) {
   inst.mesh = int(s.meshes.size() - 1);
   s.instances.push_back(inst);
 }
+
+// The occluder form: outward faces.
+inline void addSolidBox(cook::Scene& s, glm::vec3 lo, glm::vec3 hi) { addClosedBox(s, lo, hi, /*inward=*/false); }
 
 }  // namespace glim::test

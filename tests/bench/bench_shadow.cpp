@@ -1,6 +1,6 @@
 // Static-shadow bake benchmark: time and edge error of the DF bake for shadow-map
 // resolutions × grid sizes, against the ray-traced reference (Mode::Rays) and the analytic
-// edge of tests/shadow/shadow_scenes.h's plate. Prints a markdown table (docs/static-shadow.md).
+// edge of tests/support/shadow_scenes.h's plate. Prints a markdown table (docs/static-shadow.md).
 // With --level, also a real level: map and DF times, DF against rays, and what one Embree
 // ray per map texel would cost instead of the rasteriser.
 //   bench_shadow [--runs N] [--threads N] [--half-size METRES] [--level FILE.gltf]
@@ -12,7 +12,7 @@
 #include <functional>
 
 #include "cooker/import/import.h"
-#include "tests/shadow/shadow_scenes.h"
+#include "tests/support/shadow_scenes.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The seed's hand fit against DESIGN.md's numbers, the automatic fit against
+// The hand fit against its quoted numbers (docs/skin.md), the automatic fit against
 // the hand fit, and the GLSL the runtime will embed.
 #include <cmath>
 #include <cstdio>
@@ -67,7 +67,7 @@ TEST(SkinHandFit, ParameterisedFormEqualsTheSeedVerbatim) {
 }
 
 TEST(SkinHandFit, ReproducesDesignNumbersInPennersConvention) {
-  // DESIGN.md quotes the maxima to three digits: within half a unit of the
+  // The maxima are quoted to three digits (docs/skin.md): within half a unit of the
   // last digit plus rounding of our own float evaluation (0.0006).
   const ApproximationError e = measureApproximationError(handFit(), designReference(SkinConvention::Penner));
   EXPECT_NEAR(e.direct.max.x, 0.114, 6e-4);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "cooker/capture/embree_capture.h"
+#include "tests/support/scene_builders.h"
 
 namespace {
 
@@ -19,26 +20,6 @@ void addQuad(Scene& scene, float h, float y, bool up = true) {
   Primitive p;
   p.positions = {{-h, y, -h}, {h, y, -h}, {h, y, h}, {-h, y, h}};
   p.indices = up ? std::vector<uint32_t>{0, 2, 1, 0, 3, 2} : std::vector<uint32_t>{0, 1, 2, 0, 2, 3};
-  Mesh m;
-  m.primitives.push_back(p);
-  scene.meshes.push_back(m);
-  Instance inst;
-  inst.mesh = int(scene.meshes.size() - 1);
-  scene.instances.push_back(inst);
-}
-
-// Axis-aligned box [-1,1]^3 whose faces face inward (inside = front) or outward.
-void addBox(Scene& scene, bool inward) {
-  Primitive p;
-  for (int z = 0; z < 2; ++z)
-    for (int y = 0; y < 2; ++y)
-      for (int x = 0; x < 2; ++x) p.positions.push_back({x ? 1.f : -1.f, y ? 1.f : -1.f, z ? 1.f : -1.f});
-  // Outward counter-clockwise faces of the cube with vertex index x + 2y + 4z.
-  std::vector<uint32_t> out = {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
-                               2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
-  if (inward)
-    for (size_t t = 0; t < out.size(); t += 3) std::swap(out[t + 1], out[t + 2]);
-  p.indices = out;
   Mesh m;
   m.primitives.push_back(p);
   scene.meshes.push_back(m);
@@ -82,7 +63,7 @@ TEST(EmbreeCapture, UniformSkyOverAnUnoccludedPlaneGivesPiL) {
 
 TEST(EmbreeCapture, InsideAnEmissiveBoxSeesPiLeAndNoBackFaces) {
   Scene scene;
-  addBox(scene, /*inward=*/true);
+  glim::test::addClosedBox(scene, glm::vec3(-1.0f), glm::vec3(1.0f), /*inward=*/true);
   auto capture = makeEmbreeCapture(scene);
   ASSERT_TRUE(capture.ok());
   const float Le = 0.8f;
@@ -99,7 +80,7 @@ TEST(EmbreeCapture, InsideAnEmissiveBoxSeesPiLeAndNoBackFaces) {
 
 TEST(EmbreeCapture, PointsInsideSolidGeometrySeeBackFaces) {
   Scene scene;
-  addBox(scene, /*inward=*/false);
+  glim::test::addClosedBox(scene, glm::vec3(-1.0f), glm::vec3(1.0f), /*inward=*/false);
   auto capture = makeEmbreeCapture(scene);
   ASSERT_TRUE(capture.ok());
   RadianceFn black = [](const SurfaceHit&, const glm::vec3&) { return glm::vec3(0.0f); };
@@ -269,7 +250,7 @@ TEST(EmbreeCapture, OcclusionOnlyEqualsTheFullTraceWhenHitsAreBlack) {
   Scene scene;
   addQuad(scene, 5.0f, 0.0f);
   addQuad(scene, 2.0f, 1.5f, /*up=*/false);
-  addBox(scene, false);
+  glim::test::addClosedBox(scene, glm::vec3(-1.0f), glm::vec3(1.0f), /*inward=*/false);
   auto capture = makeEmbreeCapture(scene);
   ASSERT_TRUE(capture.ok());
   RadianceFn fn = [](const SurfaceHit& h, const glm::vec3& d) {

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "cooker/shadow/static_shadow_format.h"
-#include "tests/radiosity/bake_scenes.h"
-#include "tests/shadow/shadow_scenes.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/shadow_scenes.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 
 #include "cooker/capture/embree_capture.h"
 #include "cooker/texels/texels.h"
-#include "tests/radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/probes/bake_probes.h"
 #include "cooker/probes/encode_probes.h"

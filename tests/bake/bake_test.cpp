@@ -6,7 +6,7 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/encode_level.h"

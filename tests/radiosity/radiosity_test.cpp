@@ -6,7 +6,7 @@
 #include <cstring>
 #include <utility>
 
-#include "bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/radiosity.h"

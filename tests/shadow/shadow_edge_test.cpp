@@ -2,7 +2,7 @@
 // true one, the shadow-map resolution sweep, the ray-traced reference, determinism.
 #include <gtest/gtest.h>
 
-#include "tests/shadow/shadow_scenes.h"
+#include "tests/support/shadow_scenes.h"
 
 namespace {
 

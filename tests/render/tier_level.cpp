@@ -1,4 +1,4 @@
-#include "tests/render/test_level.h"
+#include "tests/render/tier_level.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +18,7 @@
 #include "cooker/pack/encode_level.h"
 #include "platform/gl.h"
 #include "runtime/format/reader.h"
-#include "tests/radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace glim::test {
 

@@ -5,7 +5,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/fast_bake.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/plan/light_overrides.h"
 #include "cooker/plan/option_table.h"
@@ -27,13 +28,8 @@ Scene twoWalls() {
 }
 
 BakeOptions fast() {
-  BakeOptions o;
-  o.cubeResolution = 8;
-  o.bounces = 1;
-  o.texelsPerMeter = 4.0f;
-  o.shadowMapResolution = 512;
-  o.pack.environmentSize = 16;
-  o.pack.environmentSamples = 64;
+  BakeOptions o = glim::test::fastBakeOptions();
+  o.texelsPerMeter = 4.0f;  // enough texels per wall to compare their means
   return o;
 }
 
