@@ -236,6 +236,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     ro.interpolationPasses = st.interpolationPasses;
     ro.interpolationThreshold = st.interpolationThreshold;
     ro.oneSidedInterpolation = st.oneSidedInterpolation;
+    ro.linearInterpolationTest = st.linearInterpolation;
     ro.adaptiveRays = st.adaptiveRays;
     ro.adaptiveTolerance = st.adaptiveTolerance;
     ro.emissivePass = plan.on(Effect::EmissivePass);
@@ -247,7 +248,8 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                          : std::string(st.jitter ? "jittered " : "") + "cube " + std::to_string(st.cubeResolution);
     if (st.interpolationPasses > 0 && st.interpolationThreshold > 0.0f)
       report.sampler += ", interpolation " + std::to_string(st.interpolationPasses) + " (threshold " +
-                        fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") + ")";
+                        fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") +
+                        (st.linearInterpolation ? ", linear test" : "") + ")";
     if (st.adaptiveRays) report.sampler += ", adaptive rays (tolerance " + fmt(st.adaptiveTolerance) + ")";
     if (st.laterPassRays < 1.0) report.sampler += ", later passes " + fmt(float(st.laterPassRays)) + " of the rays";
     if (st.bounceExtrapolation) report.sampler += ", bounce tail";

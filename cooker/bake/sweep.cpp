@@ -180,6 +180,7 @@ BakeOptions referenceOptions(const BakeOptions& base, int cubeRes) {
   o.interpolationPasses = 0;
   o.interpolationThreshold = 0.0f;
   o.oneSidedInterpolation = false;
+  o.linearInterpolation = false;
   o.adaptiveRays = false;
   if (o.bounces < 0) o.autoEpsilon = 1e-5;  // an explicit bounce count (--bounces 0: sky visibility) is kept
   o.staticShadowRays = true;

@@ -56,6 +56,7 @@ struct BakeOptions {
   float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel
   // Opt-in, off in every quality preset (docs/bake.md "Adaptive rays", "Interpolation"):
   bool oneSidedInterpolation = false;  // --one-sided-interpolation
+  bool linearInterpolation = false;    // --linear-interpolation
   bool adaptiveRays = false;           // --adaptive-rays
   float adaptiveTolerance = -1.0f;     // --adaptive-tolerance T in [0, 1]; negative = 0.01
   int bounces = -1;            // -1 = auto

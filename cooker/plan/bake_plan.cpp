@@ -130,6 +130,7 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.interpolationPasses = o.interpolationPasses >= 0 ? o.interpolationPasses : p.interpolationPasses;
   s.interpolationThreshold = o.interpolationThreshold >= 0.0f ? o.interpolationThreshold : p.interpolationThreshold;
   s.oneSidedInterpolation = o.oneSidedInterpolation;
+  s.linearInterpolation = o.linearInterpolation;
   s.adaptiveRays = o.adaptiveRays;
   s.adaptiveTolerance = o.adaptiveTolerance >= 0.0f ? o.adaptiveTolerance : 0.01f;
   s.bounces = o.bounces;
@@ -435,6 +436,7 @@ std::string BakePlan::json(int indent) const {
       {"interpolation", std::to_string(s.interpolationPasses)},
       {"interpolationThreshold", num(s.interpolationThreshold)},
       {"oneSidedInterpolation", s.oneSidedInterpolation ? "true" : "false"},
+      {"linearInterpolation", s.linearInterpolation ? "true" : "false"},
       {"adaptiveRays", s.adaptiveRays ? "true" : "false"},
       {"bounces", s.bounces < 0 ? jsonString("auto") : std::to_string(s.bounces)},
       {"bounceEpsilon", num(s.autoEpsilon)},

@@ -40,6 +40,7 @@ struct BakeSettings {
   int interpolationPasses = 0;
   float interpolationThreshold = 0.0f;
   bool oneSidedInterpolation = false;
+  bool linearInterpolation = false;
   bool adaptiveRays = false;
   float adaptiveTolerance = 0.01f;
   int bounces = -1;            // -1 = auto

@@ -147,6 +147,12 @@ std::vector<BakeOptionSpec> makeTable() {
                [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.oneSidedInterpolation = true; return {}; },
                [](const O& o) -> std::string { return o.oneSidedInterpolation ? "on" : ""; },
                [](const S& s) -> std::string { return s.oneSidedInterpolation ? "on" : "off"; }});
+  t.push_back({"linear-interpolation", OptionType::Flag, "", 0, 0, false, "",
+               "Interpolate where a pair's neighbours and the two beyond them lie on a line, instead of where the "
+               "pair agrees (docs/bake.md \"Adaptive interpolation\").",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.linearInterpolation = true; return {}; },
+               [](const O& o) -> std::string { return o.linearInterpolation ? "on" : ""; },
+               [](const S& s) -> std::string { return s.linearInterpolation ? "on" : "off"; }});
   t.push_back({"adaptive-rays", OptionType::Flag, "", 0, 0, false, "",
                "Trace a quarter of a texel's rays first and the rest only where they disagree (hemisphere "
                "sampler only).",

@@ -126,30 +126,50 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
 // normals continue the surface — and when their SH agree within the threshold.
 enum class Refine { No, Geometry, Value };  // interpolate; capture: chart edge or hole; capture: neighbours disagree
 
+struct InterpolationRules {
+  float threshold = 0.0f;
+  double floorL0 = 0.0;
+  // RadiosityOptions::linearInterpolationTest: where every pair of the set has its two outer
+  // points 3 steps out in the chart, test that the 4 points lie on a line instead of the spread.
+  bool linearTest = false;
+};
+
+// The point of the texel at page coordinates c when it continues texel point i's chart (same
+// instance, normals within ~25°, at most 1.5 × the nominal distance away); -1 otherwise.
+long chartNeighbour(const BakePoints& b, const TexelSet& texels, size_t i, glm::ivec2 c) {
+  const auto [pg, ti] = b.texelOf[i];
+  const TexelPage& page = texels.pages[size_t(pg)];
+  if (c.x < 0 || c.y < 0 || c.x >= page.size || c.y >= page.size) return -1;
+  const size_t ci = size_t(c.y) * size_t(page.size) + size_t(c.x);
+  const long j = b.pointOfTexel[size_t(pg)][ci];
+  if (j < 0) return -1;  // a hole or the chart's edge
+  const LightmapTexel& t = page.texels[ti];
+  const LightmapTexel& n = page.texels[ci];
+  if (n.instance != t.instance) return -1;
+  if (glm::dot(n.geometricNormal, t.geometricNormal) < 0.9f || glm::dot(n.normal, t.normal) < 0.9f) return -1;
+  const glm::ivec2 d = c - glm::ivec2(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
+  const float nominal = b.texelSpacing[i] * std::sqrt(float(d.x * d.x + d.y * d.y));
+  if (glm::length(n.position - t.position) > 1.5f * nominal) return -1;  // another chart, folded UVs
+  return j;
+}
+
 Refine canInterpolate(const BakePoints& b, const TexelSet& texels, const std::vector<math::Sh1Rgb>& sh, size_t i,
-                    const glm::ivec2* corners, int count, int step, float threshold, double floorL0) {
+                      const glm::ivec2* corners, int count, int step, const InterpolationRules& rules) {
   const auto [pg, ti] = b.texelOf[i];
   const TexelPage& page = texels.pages[size_t(pg)];
   const LightmapTexel& t = page.texels[ti];
   const float spacing = b.texelSpacing[i];
-  if (!(threshold > 0.0f)) return Refine::Value;
+  if (!(rules.threshold > 0.0f)) return Refine::Value;
   if (!(spacing > 0.0f)) return Refine::Geometry;
   glm::vec3 mid(0.0f);
   std::array<float, 4> lo{}, hi{};
+  std::array<long, 4> at{};
   double meanL0 = 0.0;
   for (int k = 0; k < count; ++k) {
-    const glm::ivec2 c = corners[k];
-    if (c.x < 0 || c.y < 0 || c.x >= page.size || c.y >= page.size) return Refine::Geometry;
-    const size_t ci = size_t(c.y) * size_t(page.size) + size_t(c.x);
-    const long j = b.pointOfTexel[size_t(pg)][ci];
-    if (j < 0) return Refine::Geometry;  // a hole or the chart's edge
-    const LightmapTexel& n = page.texels[ci];
-    if (n.instance != t.instance) return Refine::Geometry;
-    if (glm::dot(n.geometricNormal, t.geometricNormal) < 0.9f || glm::dot(n.normal, t.normal) < 0.9f) return Refine::Geometry;
-    const glm::ivec2 d = c - glm::ivec2(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
-    const float nominal = spacing * std::sqrt(float(d.x * d.x + d.y * d.y));
-    if (glm::length(n.position - t.position) > 1.5f * nominal) return Refine::Geometry;  // another chart, folded UVs
-    mid += n.position;
+    const long j = chartNeighbour(b, texels, i, corners[k]);
+    if (j < 0) return Refine::Geometry;
+    at[size_t(k)] = j;
+    mid += texels.pages[size_t(pg)].texels[size_t(corners[k].y) * size_t(page.size) + size_t(corners[k].x)].position;
     for (int c4 = 0; c4 < 4; ++c4) {
       const float l = math::luma(sh[size_t(j)].c[size_t(c4)]);
       lo[size_t(c4)] = k == 0 ? l : std::min(lo[size_t(c4)], l);
@@ -159,9 +179,38 @@ Refine canInterpolate(const BakePoints& b, const TexelSet& texels, const std::ve
   }
   // The texel must lie where its neighbours' midpoint is: the chart continues across it.
   if (glm::length(mid / float(count) - t.position) > 0.25f * spacing * float(step)) return Refine::Geometry;
-  const double ref = std::max(meanL0 / count, floorL0);
+  const double ref = std::max(meanL0 / count, rules.floorL0);
+  if (rules.linearTest && (count == 2 || count == 4)) {
+    // Pairs through the texel: (0, 1) for 2; the diagonals (0, 3) and (1, 2) of the 4 corners.
+    const int pairs = count == 2 ? 1 : 2;
+    const int pairA[2] = {0, 1}, pairB[2] = {count == 2 ? 1 : 3, 2};
+    const glm::ivec2 p(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
+    std::array<std::array<long, 4>, 2> line{};
+    bool all = true;
+    for (int q = 0; q < pairs && all; ++q) {
+      const glm::ivec2 d = corners[pairB[q]] - p;  // the pair is p − d, p + d
+      const long outA = chartNeighbour(b, texels, i, p - 3 * d), outB = chartNeighbour(b, texels, i, p + 3 * d);
+      all = outA >= 0 && outB >= 0;
+      line[size_t(q)] = {outA, at[size_t(pairA[q])], at[size_t(pairB[q])], outB};
+    }
+    if (all) {
+      // Least-squares line through the 4 points at x = −3, −1, 1, 3; every residual below
+      // threshold/2 × L0 (a step between the pair leaves 0.3 of its height, a gradient none).
+      const double limit = 0.5 * double(rules.threshold) * ref;
+      for (int q = 0; q < pairs; ++q)
+        for (int c4 = 0; c4 < 4; ++c4) {
+          double f[4];
+          for (int k = 0; k < 4; ++k) f[k] = double(math::luma(sh[size_t(line[size_t(q)][size_t(k)])].c[size_t(c4)]));
+          const double m = 0.25 * (f[0] + f[1] + f[2] + f[3]), slope = (-3.0 * f[0] - f[1] + f[2] + 3.0 * f[3]) / 20.0;
+          const double x[4] = {-3.0, -1.0, 1.0, 3.0};
+          for (int k = 0; k < 4; ++k)
+            if (!(std::abs(f[k] - m - slope * x[k]) < limit)) return Refine::Value;
+        }
+      return Refine::No;
+    }
+  }
   for (int c4 = 0; c4 < 4; ++c4)
-    if (!(double(hi[size_t(c4)] - lo[size_t(c4)]) < double(threshold) * ref)) return Refine::Value;
+    if (!(double(hi[size_t(c4)] - lo[size_t(c4)]) < double(rules.threshold) * ref)) return Refine::Value;
   return Refine::No;
 }
 
@@ -174,13 +223,22 @@ struct AdaptiveResult {
   size_t earlyStops = 0;
 };
 
+struct InterpolationSettings {
+  int passes = 0;
+  float threshold = 0.0f;
+  bool oneSided = false;
+  bool linearTest = false;  // RadiosityOptions::linearInterpolationTest
+};
+
 // Captures every bake point, or (interpolation on) the coarse grid of every page and then,
 // level by level, only the texels whose neighbours disagree or belong to another chart.
 // Every decision reads values of coarser levels only, so the result depends neither on
 // the thread count nor on the order of texels within a level.
 AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints& b, const TexelSet& texels,
-                               const RadianceFn& shader, const CaptureOptions& co, int passes, float threshold,
-                               bool oneSided) {
+                               const RadianceFn& shader, const CaptureOptions& co, const InterpolationSettings& is) {
+  const int passes = is.passes;
+  const float threshold = is.threshold;
+  const bool oneSided = is.oneSided;
   AdaptiveResult out;
   if (passes <= 0) {
     CaptureResult r = capture.capture(b.points, shader, co);
@@ -247,6 +305,10 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
     std::array<glm::ivec2, 4> corners;
     int count;
   };
+  InterpolationRules rules;
+  rules.threshold = threshold;
+  rules.floorL0 = floorL0;
+  rules.linearTest = is.linearTest;
   for (int step = coarse / 2; step >= 1; step /= 2) {
     for (int phase = oneSided ? 1 : 0; phase <= (oneSided ? 2 : 0); ++phase) {
       // Decided in parallel over contiguous texel ranges, merged in texel order.
@@ -300,8 +362,7 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
           Refine why = Refine::Geometry;
           int chosen = -1;
           for (int s = 0; s < candidates && chosen < 0; ++s) {
-            const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, threshold,
-                                            floorL0);
+            const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, rules);
             if (r == Refine::No) {
               chosen = s;
             } else if (r == Refine::Value) {
@@ -535,8 +596,12 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       r.sh.assign(pts.points.size(), math::Sh1Rgb{});
       r.capturedPoint.assign(pts.points.size(), 0);
     } else {
-      r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
-                          options.interpolationThreshold, options.oneSidedInterpolation);
+      InterpolationSettings is;
+      is.passes = options.interpolationPasses;
+      is.threshold = options.interpolationThreshold;
+      is.oneSided = options.oneSidedInterpolation;
+      is.linearTest = options.linearInterpolationTest;
+      r = captureAdaptive(capture, pts, texels, shader, passOptions, is);
     }
     if (pass == 1 && hasLocal)
       for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);

@@ -58,6 +58,11 @@ struct RadiosityOptions {
   // done, the two centres along the other axis — each pair under the same chart checks and
   // agreement test. Off = the full sets only (bit-identical to before).
   bool oneSidedInterpolation = false;
+  // Linear interpolation test (docs/bake.md "Adaptive interpolation"): where a pair's two
+  // outer neighbours 3 steps out are in the chart, accept the pair when the 4 values lie on a
+  // line (every least-squares residual below threshold/2 of L0) instead of when they are
+  // within the threshold of each other: gradients interpolate, steps and curvature do not.
+  bool linearInterpolationTest = false;
   // Adaptive ray count per texel (CaptureOptions::adaptiveRays; Hemisphere sampler only).
   bool adaptiveRays = false;
   float adaptiveTolerance = 0.01f;

@@ -7,13 +7,15 @@
 // build/bin/bench_gazebo [--runs N] [--runs-large N (res >= 32)] [--threads T] [--texels-per-meter X] [--res 8,16,32]
 //                        [--strategies cube,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,...]
 //                        [--interpolation K] [--threshold T] [--ref-rows R] [--ref-stride S]
-//                        [--ref-sampler hemisphere|cube]
+//                        [--ref-sampler hemisphere|cube] [--ref-cache FILE]
 //
 // The reference: two independent stratified hemisphere estimates with 3·R² rays per texel
 // (different seeds), averaged, on every S-th valid texel; the RMSE between the two says how
 // far the average is from converged (RMSE(a − b)/2). Errors are measured on those texels.
 // --ref-sampler cube makes the reference a plain cube of R per face instead, the way
 // lightmapper.h's figures compare hemicube 64 with hemicube 128.
+// --ref-cache FILE keeps the reference between runs (it is most of a short run's time): read
+// when FILE holds one made with the same texels and reference options, else computed and written.
 #include <time.h>
 
 #include <algorithm>
@@ -22,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +49,7 @@ struct Strategy {
   bool interpolate = false;
   bool adaptive = false;  // +adapt: adaptive ray count (first batch of 1/4, stop where unanimous)
   bool oneSided = false;  // +onesided: one-sided interpolation at chart edges and holes
+  bool linear = false;    // +linear: the linear interpolation test
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -77,7 +81,7 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "bench_gazebo: %s\nusage: bench_gazebo [--runs N] [--runs-large N] [--threads T] [--texels-per-meter X] [--res 8,16,32]\n"
                "         [--strategies cube,jitter,hemi,cube+interp,hemi+interp] [--interpolation K] [--threshold T]\n"
-               "         [--ref-rows R] [--ref-stride S] [--ref-sampler hemisphere|cube]\n",
+               "         [--ref-rows R] [--ref-stride S] [--ref-sampler hemisphere|cube] [--ref-cache FILE]\n",
                why);
   return 1;
 }
@@ -88,6 +92,7 @@ int main(int argc, char** argv) {
   bool refCube = false;
   int runs = 3, runsLarge = 1, threads = 2, interpolation = 2, refRows = 64, refStride = 8;
   float texelsPerMeter = 252.0f, threshold = 0.02f;
+  std::string refCache;
   std::vector<int> resolutions = {8, 16, 32};
   std::vector<std::string> strategyNames = {"cube", "jitter", "hemi", "cube+interp", "hemi+interp"};
   for (int i = 1; i < argc; ++i) {
@@ -105,6 +110,7 @@ int main(int argc, char** argv) {
     else if (a == "--ref-stride") refStride = std::max(1, std::atoi(v));
     else if (a == "--ref-sampler") refCube = std::string(v) == "cube";
     else if (a == "--strategies") strategyNames = split(v);
+    else if (a == "--ref-cache") refCache = v;
     else if (a == "--res") {
       resolutions.clear();
       for (const std::string& r : split(v)) resolutions.push_back(std::max(1, std::atoi(r.c_str())));
@@ -173,7 +179,26 @@ int main(int argc, char** argv) {
     return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
   };
   std::vector<double> reference(subset.size());
+  // The cache's key: everything the reference depends on.
+  std::string cacheKey;
   {
+    char key[160];
+    std::snprintf(key, sizeof key, "bench_gazebo reference v1 %zu %zu %g %d %d %d", valid.size(), subset.size(),
+                  double(texelsPerMeter), refRows, refStride, int(refCube));
+    cacheKey = key;
+  }
+  bool cached = false;
+  if (!refCache.empty()) {
+    std::ifstream in(refCache, std::ios::binary);
+    std::string line;
+    if (in && std::getline(in, line) && line == cacheKey &&
+        in.read(reinterpret_cast<char*>(reference.data()), std::streamsize(reference.size() * sizeof(double)))) {
+      cached = true;
+      std::printf("reference: %zu texels (every %d-th valid), %s rows %d, read from %s\n", subset.size(), refStride,
+                  refCube ? "cube" : "hemisphere", refRows, refCache.c_str());
+    }
+  }
+  if (!cached) {
     CaptureOptions co;
     co.sampler = refCube ? CaptureSampler::Cube : CaptureSampler::Hemisphere;
     co.cubeResolution = refRows;
@@ -206,6 +231,12 @@ int main(int argc, char** argv) {
       std::printf("  RMSE(a - b) %.5f, max |a - b| %.4f: the average is within ~%.5f RMS of converged\n", rmsAB, maxDiff,
                   0.5 * rmsAB);
     }
+    if (!refCache.empty()) {
+      std::ofstream o(refCache, std::ios::binary | std::ios::trunc);
+      o << cacheKey << '\n';
+      o.write(reinterpret_cast<const char*>(reference.data()), std::streamsize(reference.size() * sizeof(double)));
+      if (!o) std::fprintf(stderr, "bench_gazebo: could not write the reference cache %s\n", refCache.c_str());
+    }
   }
 
   std::vector<Strategy> strategies;
@@ -227,6 +258,7 @@ int main(int argc, char** argv) {
       if (parts[k] == "interp") s.interpolate = true;
       else if (parts[k] == "adapt") s.adaptive = true;
       else if (parts[k] == "onesided") s.oneSided = true;
+      else if (parts[k] == "linear") s.linear = true;
 
       else return usage(("unknown strategy modifier " + parts[k] + " in " + n).c_str());
     }
@@ -251,6 +283,7 @@ int main(int argc, char** argv) {
       ro.interpolationPasses = st.interpolate ? interpolation : 0;
       ro.interpolationThreshold = st.interpolate ? threshold : 0.0f;
       ro.oneSidedInterpolation = st.oneSided;
+      ro.linearInterpolationTest = st.linear;
       ro.adaptiveRays = st.adaptive;
       std::vector<double> times, cpu;
       LightmapLighting lighting;

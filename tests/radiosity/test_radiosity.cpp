@@ -605,3 +605,72 @@ TEST(Radiosity, ConvergenceOptionsOffAreThePlainSeriesBitForBit) {
 }
 
 }  // namespace
+
+// The linear interpolation test (RadiosityOptions::linearInterpolationTest): the same chart
+// checks, the outer neighbours under them too.
+TEST(Radiosity, LinearInterpolationTestNeverCrossesAChartBorder) {
+  Scene s = floatingBoxUnderHalfSky();
+  RadiosityOptions ro;
+  ro.cubeResolution = 8;
+  ro.bounces = 0;
+  Baked full = bake(s, 24.0f, ro);
+  ro.interpolationPasses = 3;
+  ro.interpolationThreshold = 10.0f;
+  ro.oneSidedInterpolation = true;
+  ro.linearInterpolationTest = true;
+  Baked linear = bake(s, 24.0f, ro);
+  EXPECT_GT(linear.lighting.passes.front().interpolated, full.lighting.passes.front().captured / 2);
+  expectMatchesFullCapture(linear, full);
+}
+
+TEST(Radiosity, LinearInterpolationTestTakesTheTowersGradientAndStaysNearTheFullCapture) {
+  // The tower's shadow is a gradient on the ground: the spread test captures where it is
+  // steeper than the threshold, the linear test interpolates it, and stays as close. (With
+  // few rays the residuals' noise reaches threshold/2 and the linear test captures more:
+  // at cube 16 and threshold 0.02 it interpolates 11,087 texels against the spread's 12,013.)
+  Scene s;
+  addGround(s, 200.0f, addMaterial(s, glm::vec3(0.5f)));
+  addBox(s, {-20, 0, -20}, {-10, 30, 10}, false, addMaterial(s, glm::vec3(0.5f)));
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(1.3f);
+  RadiosityOptions ro;
+  ro.cubeResolution = 32;
+  ro.bounces = 0;
+  ro.sampler = CaptureSampler::Hemisphere;
+  Baked full = bake(s, 0.3f, ro);
+  ro.interpolationPasses = 2;
+  ro.interpolationThreshold = 0.05f;
+  Baked spread = bake(s, 0.3f, ro);
+  ro.linearInterpolationTest = true;
+  Baked linear = bake(s, 0.3f, ro);
+  EXPECT_GT(linear.lighting.passes.front().interpolated, spread.lighting.passes.front().interpolated);
+  EXPECT_LT(linear.lighting.rays, spread.lighting.rays);
+  double worst = 0.0;
+  for (size_t i = 0; i < full.irradiance[0].size(); ++i) {
+    if (!full.texels.pages[0].texels[i].valid()) continue;
+    worst = std::max(worst, double(std::abs(linear.irradiance[0][i].r - full.irradiance[0][i].r)));
+  }
+  EXPECT_LT(worst, 0.05 * kPi * 1.3) << "interpolated texels stay within the threshold's reach of a capture";
+}
+
+TEST(Radiosity, LinearInterpolationTestIsBitIdenticalForOneTwoAndThreeThreads) {
+  Scene s = skyAndBoxScene();
+  RadiosityOptions ro;
+  ro.cubeResolution = 4;
+  ro.bounces = 1;
+  ro.sampler = CaptureSampler::Hemisphere;
+  ro.interpolationPasses = 3;
+  ro.interpolationThreshold = 0.05f;
+  ro.oneSidedInterpolation = true;
+  ro.linearInterpolationTest = true;
+  auto [a, b] = bakeOnThreads(s, 24.0f, ro, 1, 2);
+  auto [a3, c] = bakeOnThreads(s, 24.0f, ro, 1, 3);
+  EXPECT_GT(a.lighting.passes.front().captured + a.lighting.passes.front().interpolated, size_t(3 * 4096));
+  EXPECT_TRUE(sameSh(a.lighting, b.lighting));
+  EXPECT_TRUE(sameSh(a.lighting, c.lighting));
+  EXPECT_TRUE(sameSh(a.lighting, a3.lighting));
+  EXPECT_EQ(a.lighting.captured, c.lighting.captured);
+  ro.linearInterpolationTest = false;
+  Baked spread = bake(s, 24.0f, ro);
+  EXPECT_FALSE(sameSh(a.lighting, spread.lighting)) << "the option must change the decisions on this scene";
+}
