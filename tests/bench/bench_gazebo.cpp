@@ -5,7 +5,8 @@
 // irradiance along the texel normal from the stored L1 SH (what the runtime shows).
 //
 // build/bin/bench_gazebo [--runs N] [--runs-large N (res >= 32)] [--threads T] [--texels-per-meter X] [--res 8,16,32]
-//                        [--strategies cube,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,...]
+//                        [--strategies cube,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,
+//                                      hemi+interp+onesided+linear,...]
 //                        [--interpolation K] [--threshold T] [--ref-rows R] [--ref-stride S]
 //                        [--ref-sampler hemisphere|cube] [--ref-cache FILE]
 //
@@ -241,7 +242,7 @@ int main(int argc, char** argv) {
 
   std::vector<Strategy> strategies;
   for (const std::string& n : strategyNames) {
-    // A sampler (cube, jitter, hemi), then modifiers: +interp, +onesided (needs +interp), +adapt (needs hemi).
+    // A sampler (cube, jitter, hemi), then modifiers: +interp, +onesided and +linear (need +interp), +adapt (needs hemi).
     Strategy s;
     s.name = n;
     std::vector<std::string> parts;
@@ -263,6 +264,7 @@ int main(int argc, char** argv) {
       else return usage(("unknown strategy modifier " + parts[k] + " in " + n).c_str());
     }
     if (s.oneSided && !s.interpolate) return usage(("+onesided needs +interp: " + n).c_str());
+    if (s.linear && !s.interpolate) return usage(("+linear needs +interp: " + n).c_str());
     if (s.adaptive && s.sampler != CaptureSampler::Hemisphere) return usage(("+adapt needs hemi: " + n).c_str());
     strategies.push_back(s);
   }
