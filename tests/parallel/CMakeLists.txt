@@ -1,0 +1,2 @@
+glim_add_test(parallel_for_test parallel_for_test.cpp)
+target_link_libraries(parallel_for_test PRIVATE glim_parallel)
