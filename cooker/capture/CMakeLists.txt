@@ -1,6 +1,6 @@
 # Radiance capture: cube-map layout + SH projection; backends (Embree rays, later GL raster).
 glim_add_library(glim_capture cube_sh.cpp embree_capture.cpp)
-target_link_libraries(glim_capture PUBLIC glim_glm PRIVATE embree Threads::Threads)
+target_link_libraries(glim_capture PUBLIC glim_glm PRIVATE embree glim_parallel)
 # The capture's inner loops take square roots of values known to be >= 0: no errno, so the
 # compiler emits the bare instruction instead of a call-guarded one, and vectorises the
 # direction loop (the default -O2 cost model leaves loops with a remainder scalar).

@@ -4,15 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
-#include <thread>
 
 #include "cooker/capture/cube_sh.h"
+#include "cooker/parallel/parallel_for.h"
 
 namespace glim::cook {
 
@@ -125,9 +124,12 @@ class EmbreeCapture final : public RadianceCapture {
     std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
     std::vector<uint8_t> early(points.size(), 0);
 
-    parallelFor(
-        points.size(), options.threads,
-        [&](size_t i) { capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i], early[i]); },
+    parallelForScratch(
+        points.size(), kPointChunk, options.threads, [] { return CaptureScratch{}; },
+        [&](CaptureScratch& scratch, size_t begin, size_t end) {
+          for (size_t i = begin; i < end; ++i)
+            capturePoint(points[i], i, layout, radiance, options, scratch, result.sh[i], rays[i], back[i], early[i]);
+        },
         options.progress);
     for (size_t i = 0; i < points.size(); ++i) {
       result.stats.rays += rays[i];
@@ -142,21 +144,23 @@ class EmbreeCapture final : public RadianceCapture {
 
   std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int threadCount) const override {
     std::vector<uint8_t> out(rays.size(), 0);
-    parallelFor(rays.size(), threadCount, [&](size_t i) {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.filter = nullptr;
-      RTCRay ray;
-      const ShadowRay& r = rays[i];
-      ray.org_x = r.origin.x; ray.org_y = r.origin.y; ray.org_z = r.origin.z;
-      ray.dir_x = r.direction.x; ray.dir_y = r.direction.y; ray.dir_z = r.direction.z;
-      ray.tnear = 0.0f;
-      ray.tfar = r.maxDistance;
-      ray.mask = kOccluderMask;
-      ray.flags = 0;
-      ray.time = 0.0f;
-      rtcOccluded1(scene_, &context, &ray);
-      out[i] = ray.tfar < 0.0f ? 1 : 0;
+    parallelFor(rays.size(), kPointChunk, threadCount, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.filter = nullptr;
+        RTCRay ray;
+        const ShadowRay& r = rays[i];
+        ray.org_x = r.origin.x; ray.org_y = r.origin.y; ray.org_z = r.origin.z;
+        ray.dir_x = r.direction.x; ray.dir_y = r.direction.y; ray.dir_z = r.direction.z;
+        ray.tnear = 0.0f;
+        ray.tfar = r.maxDistance;
+        ray.mask = kOccluderMask;
+        ray.flags = 0;
+        ray.time = 0.0f;
+        rtcOccluded1(scene_, &context, &ray);
+        out[i] = ray.tfar < 0.0f ? 1 : 0;
+      }
     });
     return out;
   }
@@ -164,30 +168,7 @@ class EmbreeCapture final : public RadianceCapture {
  private:
   static constexpr unsigned kOccluderMask = 1u;   // meshes
   static constexpr unsigned kEmitterMask = 2u;    // shape lights
-
-  template <class Fn>
-  static void parallelFor(size_t count, int threadCount, const Fn& fn,
-                          const std::function<void(size_t, size_t)>& progress = {}) {
-    unsigned threads = threadCount > 0 ? unsigned(threadCount) : std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, count / 64)));
-    std::atomic<size_t> next{0};
-    auto worker = [&](bool reports) {
-      for (;;) {
-        size_t begin = next.fetch_add(64);
-        if (begin >= count) return;
-        size_t end = std::min(count, begin + 64);
-        for (size_t i = begin; i < end; ++i) fn(i);
-        if (reports && progress) progress(std::min(count, next.load()), count);
-      }
-    };
-    if (threads <= 1) {
-      worker(true);
-      return;
-    }
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker, t == 0);
-    for (auto& t : pool) t.join();
-  }
+  static constexpr size_t kPointChunk = 64;       // points (or shadow rays) per chunk of the parallel loop
 
   void addTriangles(GeometryInfo g) {
     g.normals.resize(g.indices.size() / 3);
@@ -265,16 +246,24 @@ class EmbreeCapture final : public RadianceCapture {
     return order;
   }
 
-  // Per-thread tables of the hemisphere sampler for one row count: strata in trace order and
-  // each column's centre angle.
+  // Tables of the hemisphere sampler for one row count, kept in a worker's scratch: strata in
+  // trace order and each column's centre angle.
   struct HemisphereTables {
     int rows = 0;
     std::vector<uint32_t> order;
     std::vector<uint32_t> rowOf, colOf;  // of each stratum of `order`
     std::vector<glm::vec2> column;       // cos, sin of each column's centre φ
   };
-  static const HemisphereTables& hemisphereTables(int rows) {
-    thread_local HemisphereTables t;
+  // A worker's buffers for making one point's directions (reused from point to point).
+  struct DirectionScratch {
+    HemisphereTables tables;
+    std::vector<float> xi, delta, cosC, sinC;  // per kept stratum
+    std::vector<uint32_t> permCol, permRow;    // the point's column and row permutations
+    std::vector<uint32_t> faceOrder;           // tiledOrder(n, n) of a cube face
+    int faceOrderN = 0;
+  };
+  static const HemisphereTables& hemisphereTables(DirectionScratch& scratch, int rows) {
+    HemisphereTables& t = scratch.tables;
     if (t.rows != rows) {
       const int cols = 3 * rows;
       t.rows = rows;
@@ -325,10 +314,10 @@ class EmbreeCapture final : public RadianceCapture {
   // float cosθ, so an open uniform sky still gives every ray exactly its share.
   template <class Keep>
   static void hemisphereDirections(const CapturePoint& p, uint64_t pointHash, int rows, const Keep& keep,
-                                   PointRays& out) {
+                                   DirectionScratch& scratch, PointRays& out) {
     const int cols = 3 * rows;
     const double weightScale = 3.14159265358979323846 / (double(rows) * double(cols));  // π / M
-    const HemisphereTables& tables = hemisphereTables(rows);
+    const HemisphereTables& tables = hemisphereTables(scratch, rows);
     // Orthonormal basis about the normal (Duff et al. 2017).
     const glm::vec3 nrm = glm::normalize(p.normal);
     const float sign = std::copysign(1.0f, nrm.z);
@@ -342,7 +331,7 @@ class EmbreeCapture final : public RadianceCapture {
     out.resize(first + tables.order.size());
     // First the seeded place of every kept stratum's sample (scalar: a 64-bit hash each), then
     // the directions from it in a loop the compiler vectorises.
-    thread_local std::vector<float> xiT, deltaT, cosC, sinC;
+    std::vector<float> &xiT = scratch.xi, &deltaT = scratch.delta, &cosC = scratch.cosC, &sinC = scratch.sinC;
     xiT.resize(tables.order.size());
     deltaT.resize(xiT.size());
     cosC.resize(xiT.size());
@@ -354,7 +343,7 @@ class EmbreeCapture final : public RadianceCapture {
     // (and every row's of cosθ): an occluder edge along φ = const (a vertical post seen from
     // the floor) or along θ = const is met at evenly spread offsets instead of independent
     // ones. Each sample stays uniform in its stratum, so the estimator stays unbiased.
-    thread_local std::vector<uint32_t> permCol, permRow;
+    std::vector<uint32_t> &permCol = scratch.permCol, &permRow = scratch.permRow;
     {
       permCol.resize(size_t(cols));
       permRow.resize(size_t(rows));
@@ -403,16 +392,16 @@ class EmbreeCapture final : public RadianceCapture {
 
   // The directions of one point and each one's weight, in trace order.
   static void pointDirections(const CapturePoint& p, uint64_t key, const CubeLayout& layout,
-                              const CaptureOptions& options, PointRays& out) {
+                              const CaptureOptions& options, DirectionScratch& scratch, PointRays& out) {
     const uint64_t pointHash = splitmix64((uint64_t(options.seed) << 32) ^ key);
     if (options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
-      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, out);
+      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, scratch, out);
       return;
     }
     const int n = layout.n;
     const double h = 2.0 / n;
-    thread_local std::vector<uint32_t> faceOrder;
-    thread_local int faceOrderN = 0;
+    std::vector<uint32_t>& faceOrder = scratch.faceOrder;
+    int& faceOrderN = scratch.faceOrderN;
     if (faceOrderN != n) {
       faceOrder = tiledOrder(n, n);
       faceOrderN = n;
@@ -592,21 +581,32 @@ class EmbreeCapture final : public RadianceCapture {
     return std::max({spread.x, spread.y, spread.z}) <= tolerance * scale;
   }
 
+  // A worker's buffers for capturing one point after another (parallelForScratch hands each
+  // worker its own, so no two points being captured at once share one).
+  struct CaptureScratch {
+    DirectionScratch directions;
+    LaneAccumulator acc;
+    PointRays rays;
+    std::vector<uint8_t> first, blockCount;  // adaptive: per stratum: in the first batch; its block's strata
+    std::vector<glm::vec3> L;                // adaptive: per ray of `rays`, the radiance it carries
+    std::vector<uint32_t> rayOf;             // adaptive: stratum -> index in rays
+  };
+
   void capturePoint(const CapturePoint& p, size_t pointIndex, const CubeLayout& layout, const RadianceFn& radiance,
-                    const CaptureOptions& options, math::Sh1Rgb& out, uint64_t& rayCount, uint64_t& backCount,
-                    uint8_t& stoppedEarly) const {
+                    const CaptureOptions& options, CaptureScratch& scratch, math::Sh1Rgb& out, uint64_t& rayCount,
+                    uint64_t& backCount, uint8_t& stoppedEarly) const {
     const glm::vec3 origin = p.position + p.normal * options.normalOffset;
     const uint64_t key = p.sampleKey == CapturePoint::kIndexKey ? uint64_t(pointIndex) : p.sampleKey;
-    thread_local LaneAccumulator acc;
+    LaneAccumulator& acc = scratch.acc;
     acc = LaneAccumulator{};
-    thread_local PointRays rays;
+    PointRays& rays = scratch.rays;
     rays.clear();
     if (options.adaptiveRays && options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
       // First batch: one stratum of every 2×2 block (fewer at odd edges), picked by a hash
       // of the point and the block; its ray stands for the block's nb strata.
       const uint64_t pointHash = splitmix64((uint64_t(options.seed) << 32) ^ key);
       const int rows = hemisphereRows(options), cols = 3 * rows;
-      thread_local std::vector<uint8_t> first, blockCount;  // per stratum: in the batch; its block's strata
+      std::vector<uint8_t> &first = scratch.first, &blockCount = scratch.blockCount;
       first.assign(size_t(rows) * size_t(cols), 0);
       blockCount.assign(first.size(), 1);
       for (int br = 0; br < rows; br += 2)
@@ -618,12 +618,12 @@ class EmbreeCapture final : public RadianceCapture {
           first[k] = 1;
           blockCount[k] = uint8_t(h * w);
         }
-      thread_local std::vector<glm::vec3> L;  // per ray of `rays`: the radiance it carries
+      std::vector<glm::vec3>& L = scratch.L;
       L.clear();
       auto keep = [&](const RayGroup& g) {
         for (size_t l = 0; l < g.count; ++l) L.push_back({g.lr[l], g.lg[l], g.lb[l]});
       };
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, rays);
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, scratch.directions, rays);
       const size_t batch = rays.size();
       traceRays(origin, rays, 0, batch, radiance, options, backCount, keep);
       rayCount += batch;
@@ -654,18 +654,18 @@ class EmbreeCapture final : public RadianceCapture {
         return;
       }
       // The rest, then the full estimator over every stratum in trace order (as without the option).
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, rays);
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, scratch.directions, rays);
       traceRays(origin, rays, batch, rays.size(), radiance, options, backCount, keep);
       rayCount += rays.size() - batch;
-      thread_local std::vector<uint32_t> rayOf;  // stratum -> index in rays
+      std::vector<uint32_t>& rayOf = scratch.rayOf;
       rayOf.assign(first.size(), 0);
       for (size_t r = 0; r < rays.size(); ++r) rayOf[rays.cell[r]] = uint32_t(r);
-      const std::vector<uint32_t>& order = hemisphereTables(rows).order;
+      const std::vector<uint32_t>& order = hemisphereTables(scratch.directions, rows).order;
       feed([&](size_t i) { return rayOf[order[i]]; }, order.size(), [](size_t) { return 1.0f; });
       out = acc.sum();
       return;
     }
-    pointDirections(p, key, layout, options, rays);
+    pointDirections(p, key, layout, options, scratch.directions, rays);
     rayCount += rays.size();
     traceRays(origin, rays, 0, rays.size(), radiance, options, backCount,
               [&](const RayGroup& g) { acc.add(g.x, g.y, g.z, g.w, g.lr, g.lg, g.lb); });

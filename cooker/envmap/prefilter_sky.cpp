@@ -1,11 +1,10 @@
 #include "cooker/envmap/prefilter_sky.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <string>
-#include <thread>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/sky.h"
 #include "runtime/math/environment.h"
 #include "runtime/math/octahedral.h"
@@ -86,20 +85,6 @@ glm::vec3 lobeTexel(const cook::Sky& sky, const glm::vec3& nf, const std::vector
   return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
 }
 
-template <class Fn>
-void parallelRows(uint32_t rows, int threads, const Fn& fn) {
-  unsigned n = threads > 0 ? unsigned(threads) : std::max(1u, std::thread::hardware_concurrency());
-  n = std::min(n, rows);
-  std::atomic<uint32_t> next{0};
-  auto worker = [&] {
-    for (uint32_t row; (row = next.fetch_add(1)) < rows;) fn(row);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < n; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-}
-
 }  // namespace
 
 float ggxD(float nDotH, float alpha) {
@@ -152,14 +137,16 @@ Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const 
   for (uint32_t k = 1; k < levels; ++k) lobes[k] = lobeSamples(o.roughness[k], o.ggxSamples);
   std::vector<glm::vec3> out(size_t{s} * s * levels);
   // One job per image row; every texel is computed alone, so any thread count gives the same bytes.
-  parallelRows(s * levels, o.threads, [&](uint32_t row) {
-    const uint32_t k = row / s, j = row % s;
-    for (uint32_t i = 0; i < s; ++i) {
-      glm::vec3& dst = out[size_t{row} * s + i];
-      if (k == 0 || o.roughness[k] == 0.0f) {
-        dst = mirrorTexel(sky, i, j, s, o.supersamples);
-      } else {
-        dst = lobeTexel(sky, math::environmentTexelDirection(i, j, s), lobes[k]);
+  cook::parallelFor(size_t{s} * levels, 1, o.threads, [&](size_t begin, size_t end) {
+    for (uint32_t row = uint32_t(begin); row < uint32_t(end); ++row) {
+      const uint32_t k = row / s, j = row % s;
+      for (uint32_t i = 0; i < s; ++i) {
+        glm::vec3& dst = out[size_t{row} * s + i];
+        if (k == 0 || o.roughness[k] == 0.0f) {
+          dst = mirrorTexel(sky, i, j, s, o.supersamples);
+        } else {
+          dst = lobeTexel(sky, math::environmentTexelDirection(i, j, s), lobes[k]);
+        }
       }
     }
   });

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
-#include <thread>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/direct_light.h"
 #include "cooker/radiosity/sky.h"
@@ -22,22 +22,8 @@ namespace {
 
 constexpr float kInvPi = 0.318309886183790672f;
 
-// Runs fn(chunk, begin, end) over `count` items split into contiguous chunks, one thread per
-// chunk (threadOption 0 = all cores; small counts run on the calling thread). Callers merge
-// per-chunk results in chunk order, so what they compute does not depend on the thread count.
-template <class Fn>
-void runChunks(size_t count, int threadOption, const Fn& fn) {
-  size_t threads = threadOption > 0 ? size_t(threadOption) : std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, std::max<size_t>(1, count / 4096));
-  if (threads <= 1) {
-    fn(size_t(0), size_t(0), count);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] { fn(t, count * t / threads, count * (t + 1) / threads); });
-  for (std::thread& th : pool) th.join();
-}
+// Texels per chunk of the parallel loops over bake points (cooker/parallel/parallel_for.h).
+constexpr size_t kPointChunk = 4096;
 
 // The bake points: valid lightmap texels, then vertices of static meshes without a lightmap.
 struct BakePoints {
@@ -76,7 +62,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   }
   b.texelCount = b.points.size();
   b.materials.resize(b.texelCount);
-  runChunks(b.texelCount, threads, [&](size_t, size_t begin, size_t end) {
+  parallelFor(b.texelCount, kPointChunk, threads, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const LightmapTexel& t = texels.pages[size_t(b.texelOf[i].first)].texels[b.texelOf[i].second];
       b.materials[i] = surfaceMaterialAt(scene, scene.instances[size_t(t.instance)].mesh, t.primitive, t.triangle,
@@ -255,9 +241,8 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
         std::vector<size_t> capture;
         size_t atEdges = 0, byValue = 0;
       };
-      std::vector<Decisions> parts(std::max(1, co.threads > 0 ? co.threads : int(std::thread::hardware_concurrency())));
-      runChunks(b.texelCount, int(parts.size()), [&](size_t chunk, size_t begin, size_t end) {
-        Decisions& d = parts[chunk];
+      const std::vector<Decisions> parts = mapChunks(b.texelCount, kPointChunk, co.threads, [&](size_t begin, size_t end) {
+        Decisions d;
         for (size_t i = begin; i < end; ++i) {
           const glm::ivec2 p = coords(i);
           if (p.x % step || p.y % step) continue;
@@ -316,6 +301,7 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
             ++(why == Refine::Geometry ? d.atEdges : d.byValue);
           }
         }
+        return d;
       });
       std::vector<Choice> interpolate;
       for (const Decisions& d : parts) {
@@ -465,7 +451,6 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     return out;
   }
   const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
-  const int threadCount = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   CaptureOptions co;
   co.cubeResolution = options.cubeResolution;
   co.jitter = options.jitter;
@@ -527,7 +512,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     passOptions.occlusionOnly = pass == 1 && !emissiveGeometry && scene.shapeLights.empty();
     const RadianceField field = passOptions.occlusionOnly
                                     ? RadianceField{}
-                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
+                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     HitShader shader(scene, atlas, pts, field, seesEmitters);
     AdaptiveResult r;
     if (pass == 1 && !emissive) {
@@ -738,11 +723,11 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
     }
     auto fin = std::make_shared<FinalLighting>();
-    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
+    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     fin->points = std::move(pts);  // the bake is done with them
     out.final = std::move(fin);
   }
-  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, threadCount);
+  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, options.threads);
   return out;
 }
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/report/image_file.h"
-#include "cooker/shadow/parallel_chunks.h"
 #include "runtime/math/static_shadow.h"
 
 namespace glim::cook {
@@ -45,7 +45,7 @@ class SunTest {
            std::vector<uint8_t>& lit) const {
     lit.resize(points.size());
     if (o_.mode == DistanceFieldOptions::Mode::ShadowMap) {
-      parallelChunks(points.size(), 4096, o_.threads, [&](size_t b, size_t e) {
+      parallelFor(points.size(), 4096, o_.threads, [&](size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) lit[i] = map_->lit(points[i]) > 0.5f ? kLit : kShadowed;
       });
       stats_.lookups += points.size();
@@ -240,7 +240,7 @@ Result<ShadowDistanceField> bakeShadowDistanceField(const Scene& scene, const Te
 
   out.pages.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
-    dilate(values[pg], valid[pg], texels.pages[pg].size, options.dilationPasses);
+    dilate(values[pg], valid[pg], texels.pages[pg].size, options.dilationPasses, options.threads);
     out.pages[pg].resize(values[pg].size());
     for (size_t i = 0; i < values[pg].size(); ++i)
       out.pages[pg][i] = valid[pg][i] ? math::quantiseShadowDf(values[pg][i]) : uint8_t(255);  // unreached: lit

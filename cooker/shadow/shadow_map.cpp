@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/report/image_file.h"
-#include "cooker/shadow/parallel_chunks.h"
 
 namespace glim::cook {
 namespace {
@@ -130,7 +130,7 @@ Result<ShadowMap> renderShadowMap(const Scene& scene, const glm::vec3& direction
   const float maxSlopeBias = options.maxSlopeBias * map.texelSize;
   // Bands of rows; every band scans all triangles (cheap next to the fill) and writes only its rows.
   constexpr size_t kBandRows = 32;
-  parallelChunks(size_t(map.size), kBandRows, options.threads, [&](size_t begin, size_t end) {
+  parallelFor(size_t(map.size), kBandRows, options.threads, [&](size_t begin, size_t end) {
     for (const LightTriangle& t : triangles) {
       const float ty0 = std::min({t.p[0].y, t.p[1].y, t.p[2].y}), ty1 = std::max({t.p[0].y, t.p[1].y, t.p[2].y});
       if (ty1 < float(begin) || ty0 > float(end)) continue;

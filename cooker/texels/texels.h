@@ -10,7 +10,6 @@
 
 #include <cstdint>
 #include <algorithm>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -19,6 +18,7 @@
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/radiance_capture.h"
 #include "cooker/import/scene.h"
+#include "cooker/parallel/parallel_for.h"
 
 namespace glim::cook {
 
@@ -66,16 +66,14 @@ size_t invalidateBackFacingTexels(TexelSet& texels, const RadianceCapture& captu
 
 // Fills invalid/empty texels from their valid 8-neighbours (mean), `passes` rings
 // deep; `valid` grows with every pass. Deterministic (each pass reads the previous), and
-// the same whatever `threads` (row ranges of a pass are scanned in parallel, each texel's
-// mean from the previous pass's values).
+// the same whatever `threads` (0 = all cores): a pass scans fixed 64-row chunks in parallel,
+// each texel's mean from the previous pass's values, and writes them all afterwards.
 template <class T>
 void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int passes, int threads = 1) {
-  const int bands = std::max(1, std::min(threads, size / 64));
-  std::vector<std::vector<std::pair<size_t, T>>> filled(static_cast<size_t>(bands));  // a pass's new texels, per band
-  auto scan = [&](int band) {
-    std::vector<std::pair<size_t, T>>& out = filled[size_t(band)];
-    out.clear();
-    for (int y = size * band / bands; y < size * (band + 1) / bands; ++y) {
+  constexpr size_t kRows = 64;
+  auto scan = [&](size_t y0, size_t y1) {  // a chunk's new texels
+    std::vector<std::pair<size_t, T>> out;
+    for (int y = int(y0); y < int(y1); ++y) {
       for (int x = 0; x < size; ++x) {
         size_t i = size_t(y) * size_t(size) + size_t(x);
         if (valid[i]) continue;
@@ -94,15 +92,10 @@ void dilate(std::vector<T>& values, std::vector<uint8_t>& valid, int size, int p
         if (count > 0) out.emplace_back(i, sum * (1.0f / float(count)));
       }
     }
+    return out;
   };
   for (int pass = 0; pass < passes; ++pass) {
-    if (bands == 1) {
-      scan(0);
-    } else {
-      std::vector<std::thread> pool;
-      for (int band = 0; band < bands; ++band) pool.emplace_back(scan, band);
-      for (std::thread& t : pool) t.join();
-    }
+    const auto filled = mapChunks(size_t(std::max(0, size)), kRows, threads, scan);  // in chunk order
     bool any = false;
     for (const auto& band : filled) {
       for (const auto& [i, v] : band) {

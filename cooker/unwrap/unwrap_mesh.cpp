@@ -1,11 +1,10 @@
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <thread>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/unwrap/mesh_topology.h"
 #include "cooker/unwrap/pack_charts.h"
 #include "cooker/unwrap/parametrise_chart.h"
@@ -17,20 +16,6 @@ namespace glim::cook {
 using namespace unwrap;
 
 namespace {
-
-// Runs f(i) for i in [0, n) on `threads` workers, in the order given.
-template <typename F>
-void parallelFor(const std::vector<size_t>& order, int threads, F&& f) {
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t k = next++; k < order.size(); k = next++) f(order[k]);
-  };
-  const int n = std::max(1, std::min<int>(threads, int(order.size())));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-}
 
 std::string count(size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
@@ -74,7 +59,6 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
   collect();
   // Flatten; charts that fold or stretch more than allowed are segmented again with a
   // narrower cone (developable parts keep their large charts), down to kSplitLevels times.
-  const int threads = o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()));
   std::vector<ChartUv> flat;
   std::vector<double> chartL2;
   std::vector<size_t> pending(members.size());
@@ -84,9 +68,13 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
     flat.resize(members.size());
     chartL2.resize(members.size(), 1.0);
     std::stable_sort(pending.begin(), pending.end(), [&](size_t a, size_t b) { return members[a].size() > members[b].size(); });
-    parallelFor(pending, threads, [&](size_t c) {
-      flat[c] = parametriseChart(w, members[c]);
-      chartL2[c] = chartStretch(w, members[c], flat[c]).l2;
+    // One chart per chunk, largest first, so that the big ones do not start last.
+    parallelFor(pending.size(), 1, o.threads, [&](size_t begin, size_t end) {
+      for (size_t k = begin; k < end; ++k) {
+        const size_t c = pending[k];
+        flat[c] = parametriseChart(w, members[c]);
+        chartL2[c] = chartStretch(w, members[c], flat[c]).l2;
+      }
     });
     if (level == kSplitLevels) break;
     std::vector<size_t> failed;

@@ -1,5 +1,8 @@
-// Texel rasterisation, conservative border texels, back-face invalidation, dilation.
+// Texel rasterisation, conservative border texels, back-face invalidation, dilation, and the
+// stage's bytes for one thread and three.
 #include <gtest/gtest.h>
+
+#include <cstring>
 
 #include "cooker/capture/embree_capture.h"
 #include "cooker/texels/texels.h"
@@ -137,6 +140,59 @@ TEST(Texels, TexelsUnderSolidGeometryAreInvalidAndDilationFillsThem) {
       EXPECT_EQ(valid[i], 1);
       EXPECT_NEAR(value[i].x, 1.0f, 1e-6f);
     }
+}
+
+// The texel stage on one thread and on three: the back-face pass (a capture over many 64-point
+// chunks) marks the same texels, and dilation over a page of several 64-row chunks, seeded
+// with values of every magnitude and many holes, writes the same bytes.
+TEST(Texels, BackFacesAndDilationGiveTheSameBytesOnOneAndThreeThreads) {
+  Scene s;
+  addQuad(s, 56, 56, {0, 0, 0});
+  addSolidBox(s, {10, -1, 10}, {30, 2, 14});
+  addSolidBox(s, {40, -1, 5}, {42, 2, 50});
+  AtlasOptions o;
+  o.texelsPerMeter = 4;
+  auto atlas = packAtlas(s, o);
+  ASSERT_TRUE(atlas.ok());
+  auto capture = makeEmbreeCapture(s);
+  ASSERT_TRUE(capture.ok());
+  struct Run {
+    size_t marked = 0;
+    std::vector<uint8_t> states;
+    std::vector<glm::vec3> value;
+    std::vector<uint8_t> valid;
+  };
+  int size = 0;
+  auto run = [&](int threads) {
+    Run r;
+    TexelSet set = rasterizeTexels(s, *atlas);
+    BackFaceOptions bo;
+    bo.cubeResolution = 4;
+    bo.threads = threads;
+    r.marked = invalidateBackFacingTexels(set, **capture, bo);
+    const TexelPage& page = set.pages[0];
+    size = page.size;
+    for (const LightmapTexel& t : page.texels) r.states.push_back(uint8_t(t.state));
+    r.value.assign(page.texels.size(), glm::vec3(0.0f));
+    r.valid.assign(page.texels.size(), 0);
+    uint32_t h = 1u;
+    for (size_t i = 0; i < page.texels.size(); ++i) {
+      h = h * 747796405u + 2891336453u;
+      if (!page.texels[i].valid() || h % 7 == 0) continue;  // holes besides the invalid texels
+      r.value[i] = glm::vec3(float(h >> 8) * 1e-3f, float(h % 1000) * 1e3f, 1.0f / float(1 + (h >> 20)));
+      r.valid[i] = 1;
+    }
+    dilate(r.value, r.valid, page.size, 6, threads);
+    return r;
+  };
+  const Run a = run(1), b = run(3);
+  ASSERT_GE(size, 3 * 64) << "the page must span several dilation chunks";
+  EXPECT_GT(a.marked, 0u);
+  EXPECT_EQ(a.marked, b.marked);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.valid, b.valid);
+  ASSERT_EQ(a.value.size(), b.value.size());
+  EXPECT_EQ(std::memcmp(a.value.data(), b.value.data(), a.value.size() * sizeof(glm::vec3)), 0);
 }
 
 }  // namespace
