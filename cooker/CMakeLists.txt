@@ -1,4 +1,4 @@
 # Cooker stages, in dependency order. Each stage folder owns its CMakeLists.txt.
-foreach(dir import plan atlas unwrap texels capture radiosity shadow probes skin encode envmap pack report bake cli)
+foreach(dir parallel import plan atlas unwrap texels capture radiosity shadow probes skin encode envmap pack report bake cli)
   add_subdirectory(${dir})
 endforeach()
