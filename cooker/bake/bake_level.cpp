@@ -14,10 +14,12 @@
 #include "cooker/probes/encode_probes.h"
 #include "cooker/probes/probes_csv.h"
 #include "cooker/report/image_file.h"
+#include "cooker/seams/seam_stitch.h"
 #include "cooker/shadow/distance_field.h"
 #include "cooker/shadow/shadow_map.h"
 #include "cooker/shadow/static_shadow_format.h"
 #include "cooker/texels/texels.h"
+#include "runtime/math/lightmap_codec.h"
 
 namespace glim::cook {
 
@@ -30,6 +32,17 @@ class StageTimer {
     auto now = std::chrono::steady_clock::now();
     report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count()});
     last_ = now;
+  }
+  // Ends the current stage as `name`, added to an earlier stage of that name if there is one.
+  void doneAgain(const std::string& name) {
+    for (BakeStage& s : report_.stages)
+      if (s.name == name) {
+        auto now = std::chrono::steady_clock::now();
+        s.seconds += std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return;
+      }
+    done(name);
   }
 
  private:
@@ -91,6 +104,34 @@ Status dump(const std::string& dir, const LightmapLighting& lighting, const Texe
     if (auto s = writePng(pageDir + "/lightmap1.png", n, n, 4, encoded.pages[pg].image1); !s) return s;
   }
   return {};
+}
+
+std::vector<format::LightmapPage> levelPages(const EncodedLightmap& encoded) {
+  std::vector<format::LightmapPage> pages;
+  for (const EncodedLightmapPage& p : encoded.pages) {
+    format::LightmapPage page;
+    page.width = page.height = uint32_t(p.size);
+    page.image0 = p.image0;
+    page.image1 = p.image1;
+    pages.push_back(std::move(page));
+  }
+  return pages;
+}
+
+// `pages` with the stitched texels put back as baked, encoded as encodeLightmap does.
+std::vector<format::LightmapPage> unstitchedPages(std::vector<format::LightmapPage> pages, const StitchedTexels& original,
+                                                  const TexelSet& texels, float maxLuma) {
+  for (size_t pg = 0; pg < original.size(); ++pg)
+    for (const auto& [i, sh] : original[pg]) {
+      glm::vec3 normal = texels.pages[pg].texels[i].normal;
+      if (normal == glm::vec3(0.0f)) normal = glm::vec3(0.0f, 1.0f, 0.0f);  // dilated padding, as the encoder
+      const math::LightmapTexel8 t = math::encodeLightmapTexel(sh, normal, maxLuma, pages[pg].image1[size_t(i) * 4 + 2]);
+      for (size_t c = 0; c < 4; ++c) {
+        pages[pg].image0[size_t(i) * 4 + c] = t.a[c];
+        pages[pg].image1[size_t(i) * 4 + c] = t.b[c];
+      }
+    }
+  return pages;
 }
 
 }  // namespace
@@ -266,6 +307,28 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     for (const PassReport& p : lighting.passes) (p.pass == 1 ? report.work.emissiveRays : report.work.bounceRays) += p.rays;
     timer.done("radiosity");
 
+    // Seams (docs/bake.md "Seams"): stitched in the float SH here and in the codes after the
+    // encode, in the luma range of the lighting as baked, so that no other texel changes.
+    std::optional<SeamSamples> seams;
+    StitchedTexels stitched;
+    LumaRangeOptions lumaRange;
+    if (plan.seams.on) {
+      const auto seamStart = std::chrono::steady_clock::now();
+      seams = sampleSeams(scene, atlas);
+      lumaRange.fixed = lightmapLumaRange(lighting, texels);
+      const SeamStitchStats st1 = stitchLightmapSeams(lighting, *seams, {}, &stitched);
+      SeamReport& sr = report.seams;
+      sr.stitched = true;
+      sr.edges = seams->edges;
+      sr.instances = seams->instances;
+      sr.creases = seams->creases;
+      sr.pairs = st1.pairs;
+      sr.skippedPairs = st1.skippedPairs;
+      sr.texels = st1.texels;
+      sr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
+      timer.done("seam stitch");
+    }
+
     std::vector<std::vector<uint8_t>> shadowDf;
     if (shadowMap && plan.on(Effect::StaticShadow)) {
       auto df = bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
@@ -285,17 +348,40 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                                   "² shadow map" + (dfo.mode == DistanceFieldOptions::Mode::Rays ? " (reference mode: rays)" : ""));
       timer.done("distance field");
     }
-    EncodedLightmap encoded = encodeLightmap(lighting, texels, shadowDf);
+    EncodedLightmap encoded = encodeLightmap(lighting, texels, shadowDf, lumaRange);
     report.maxLuma = encoded.maxLuma;
     report.clippedL0 = encoded.clippedL0;
     report.clippedL1 = encoded.clippedL1;
-    for (const EncodedLightmapPage& p : encoded.pages) {
-      format::LightmapPage page;
-      page.width = page.height = uint32_t(p.size);
-      page.image0 = p.image0;
-      page.image1 = p.image1;
-      out.pages.push_back(std::move(page));
+    if (seams) {
+      timer.done("encode");
+      const auto seamStart = std::chrono::steady_clock::now();
+      const SeamStitchStats st2 = stitchEncodedSeams(encoded, lighting.valid, *seams);
+      SeamReport& sr = report.seams;
+      sr.codeMoves = st2.codeMoves;
+      sr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
+      timer.doneAgain("seam stitch");
+      // The measure: the same pairs decoded from the texels as baked and as stitched.
+      const std::vector<format::LightmapPage> after = levelPages(encoded);
+      const std::vector<format::LightmapPage> before = unstitchedPages(after, stitched, texels, encoded.maxLuma);
+      const glm::vec3 range = decodedIrradianceRange(after, encoded.maxLuma, texels);
+      sr.before = measureSeamDiscontinuity(*seams, before, encoded.maxLuma, range, lighting.valid);
+      sr.after = measureSeamDiscontinuity(*seams, after, encoded.maxLuma, range, lighting.valid);
+      for (size_t pg = 0; pg < stitched.size(); ++pg)
+        for (const auto& [i, sh] : stitched[pg]) {
+          TexelFootprint one;
+          one.texel[0] = i;
+          one.weight[0] = 1.0f;
+          one.count = 1;
+          const glm::vec3 n = texels.pages[pg].texels[i].normal == glm::vec3(0.0f) ? glm::vec3(0.0f, 1.0f, 0.0f)
+                                                                                 : texels.pages[pg].texels[i].normal;
+          const glm::vec3 change = glm::abs(decodedIrradianceAt(after[pg], one, encoded.maxLuma, n) -
+                                            decodedIrradianceAt(before[pg], one, encoded.maxLuma, n));
+          for (int c = 0; c < 3; ++c)
+            if (range[c] > 0.0f) sr.maxTexelChange = std::max(sr.maxTexelChange, double(change[c] / range[c]));
+        }
+      timer.doneAgain("seam measure");
     }
+    out.pages = levelPages(encoded);
     out.lightmapped = true;
     out.bakedEffects |= format::kBakedLightmap;
     out.lumaMax = encoded.maxLuma;
@@ -307,7 +393,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     std::string skipped;
     for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
     if (!skipped.empty()) setMeta("lightingNotes", skipped);
-    timer.done("encode");
+    timer.doneAgain("encode");
     if (!options.dumpDir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(options.dumpDir, ec);

@@ -14,6 +14,7 @@
 #include "cooker/pack/pack_scene.h"
 #include "cooker/plan/bake_plan.h"
 #include "cooker/radiosity/radiosity.h"
+#include "cooker/seams/seam_discontinuity.h"
 #include "cooker/shadow/distance_field.h"
 #include "cooker/texels/texels.h"
 #include "cooker/atlas/atlas.h"
@@ -37,6 +38,18 @@ struct BakeWork {
   uint64_t environmentTexels = 0;   // prefiltered environment texels (all levels)
 };
 
+// The seam stitch (docs/bake.md "Seams"): what it found, what it moved, and the decoded gap
+// between the two sides of the seams (gap / range, seam_discontinuity.h) before and after.
+// "before" decodes the stitched texels' baked values, encoded in the same luma range.
+struct SeamReport {
+  bool stitched = false;
+  size_t edges = 0, instances = 0, creases = 0;
+  size_t pairs = 0, skippedPairs = 0, texels = 0, codeMoves = 0;
+  SeamDiscontinuity before, after;
+  double maxTexelChange = 0.0;  // the largest change of a stitched texel's decoded irradiance / range
+  double seconds = 0.0;
+};
+
 struct BakeStage {
   std::string name;
   double seconds = 0.0;
@@ -54,6 +67,7 @@ struct BakeReport {
   size_t clippedL0 = 0, clippedL1 = 0;
   size_t probes = 0, invalidProbes = 0;
   size_t shadowEdgeTexels = 0;
+  SeamReport seams;
   std::vector<PassReport> passes;
   std::vector<BakeStage> stages;
   std::vector<std::string> notes;     // what was skipped and why

@@ -5,14 +5,19 @@
 
 namespace glim::cook {
 
-EncodedLightmap encodeLightmap(const LightmapLighting& lighting, const TexelSet& texels,
-                               const std::vector<std::vector<uint8_t>>& shadowDf, const LumaRangeOptions& range) {
-  EncodedLightmap out;
+float lightmapLumaRange(const LightmapLighting& lighting, const TexelSet& texels, const LumaRangeOptions& range) {
+  if (range.fixed > 0.0f) return chooseLumaRange({}, range);
   std::vector<float> l0;
   for (size_t pg = 0; pg < lighting.sh.size(); ++pg)
     for (size_t i = 0; i < lighting.sh[pg].size(); ++i)
       if (texels.pages[pg].texels[i].valid()) l0.push_back(math::luma(lighting.sh[pg][i].c[0]));
-  out.maxLuma = chooseLumaRange(std::move(l0), range);
+  return chooseLumaRange(std::move(l0), range);
+}
+
+EncodedLightmap encodeLightmap(const LightmapLighting& lighting, const TexelSet& texels,
+                               const std::vector<std::vector<uint8_t>>& shadowDf, const LumaRangeOptions& range) {
+  EncodedLightmap out;
+  out.maxLuma = lightmapLumaRange(lighting, texels, range);
 
   for (size_t pg = 0; pg < lighting.sh.size(); ++pg) {
     EncodedLightmapPage page;

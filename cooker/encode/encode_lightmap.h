@@ -25,6 +25,9 @@ struct EncodedLightmap {
   size_t encodedTexels = 0;
 };
 
+// The luma range encodeLightmap chooses for `lighting` (luma_range.h, over the valid texels).
+float lightmapLumaRange(const LightmapLighting& lighting, const TexelSet& texels, const LumaRangeOptions& range = {});
+
 // `shadowDf` ([page][texel], may be empty = fully lit, 255) fills the spare channel.
 EncodedLightmap encodeLightmap(const LightmapLighting& lighting, const TexelSet& texels,
                                const std::vector<std::vector<uint8_t>>& shadowDf = {},

@@ -13,10 +13,12 @@ struct LumaRangeOptions {
   double percentile = 0.995;  // fraction of texels that must fit unclipped
   double headroom = 1.25;     // margin above that percentile
   float minimum = 1e-4f;      // never a zero or denormal range
+  float fixed = 0.0f;         // > 0: this range, whatever the data (the seam stitch keeps the baked lighting's)
 };
 
 // `l0` = the L0 luma of every valid texel (order irrelevant; non-finite values ignored).
 inline float chooseLumaRange(std::vector<float> l0, const LumaRangeOptions& o = {}) {
+  if (o.fixed > 0.0f && std::isfinite(o.fixed)) return o.fixed;
   l0.erase(std::remove_if(l0.begin(), l0.end(), [](float v) { return !std::isfinite(v) || v < 0.0f; }),
            l0.end());
   if (l0.empty()) return o.minimum;

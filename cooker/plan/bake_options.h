@@ -72,6 +72,7 @@ struct BakeOptions {
   UnwrapMode unwrap = UnwrapMode::Auto;  // --unwrap auto|always|never
   double lightmapMinTexels = -1.0;  // --lightmap-min-texels: smaller surfaces (in texels) are probe-lit
   double lightmapMinWidth = -1.0;   // --lightmap-min-width: narrower instances (texels across) are probe-lit
+  bool seamStitch = true;      // --seam-stitch on|off: texels on both sides of a chart seam agree (docs/bake.md "Seams")
   std::array<EffectMode, kEffectCount> effects{};  // --effect NAME=on|off
   std::string sky;             // --sky R,G,B | FILE: replaces the scene's sky ("" = the scene's)
   std::string sun;             // --sun AZIMUTH,ELEVATION[,R,G,B]: replaces the scene's sun

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <glm/glm.hpp>
 
 #include "cooker/plan/option_table.h"
+#include "cooker/seams/seam_edges.h"
 
 namespace glim::cook {
 
@@ -148,6 +150,7 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.unwrap = o.unwrap;
   s.lightmapMinTexels = o.lightmapMinTexels >= 0.0 ? o.lightmapMinTexels : 16.0;
   s.lightmapMinWidth = o.lightmapMinWidth >= 0.0 ? o.lightmapMinWidth : 1.0;
+  s.seamStitch = o.seamStitch;
   s.threads = o.threads;
   return s;
 }
@@ -267,6 +270,35 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   if (Status s = force(Effect::Lightmap, "no static instance has lightmap UVs (TEXCOORD_1) to bake into", ""); !s)
     return s.error();
   const bool lightmap = plan.on(Effect::Lightmap);
+
+  // Seam stitch (docs/bake.md "Seams"): the lightmapped meshes' smooth UV seams.
+  if (lightmap) {
+    std::map<int, MeshSeams> byMesh;
+    for (size_t i = 0; i < scene.instances.size(); ++i) {
+      if (!plan.instances[i].lightmapped) continue;
+      const int mesh = scene.instances[i].mesh;
+      auto it = byMesh.find(mesh);
+      if (it == byMesh.end()) it = byMesh.emplace(mesh, findMeshSeams(scene.meshes[size_t(mesh)])).first;
+      plan.seams.edges += it->second.edges.size();
+      plan.seams.instances += !it->second.edges.empty();
+      plan.seams.creases += it->second.creases;
+    }
+    SeamPlan& sp = plan.seams;
+    const std::string found = count(sp.edges, "seam edge", "seam edges") + " in " +
+                              count(sp.instances, "lightmapped instance", "lightmapped instances");
+    const std::string creases = sp.creases ? " (" + count(sp.creases, "seam on a hard edge is", "seams on hard edges are") +
+                                                 " left alone)"
+                                           : std::string();
+    if (sp.edges == 0) {
+      sp.reason = "no seams: no lightmapped mesh has a TEXCOORD_1 seam between smooth-shaded triangles" + creases;
+    } else if (!plan.settings.seamStitch) {
+      sp.forced = true;
+      sp.reason = "forced off (--seam-stitch off): " + found + " keep the texels baked on either side" + creases;
+    } else {
+      sp.on = true;
+      sp.reason = found + ": their texels are stitched after the radiosity, before and after the encode" + creases;
+    }
+  }
 
   // Pass 1: what emits.
   {
@@ -416,6 +448,9 @@ std::vector<std::string> BakePlan::lines() const {
   for (const EffectDecision& d : effects)
     out.push_back(std::string(effectName(d.effect)) + ": " + (d.on ? "on" : "off") + (d.forced ? " (forced)" : "") +
                   " - " + d.reason);
+  if (on(Effect::Lightmap))
+    out.push_back(std::string("seam-stitch: ") + (seams.on ? "on" : "off") + (seams.forced ? " (forced)" : "") + " - " +
+                  seams.reason);
   return out;
 }
 
@@ -464,6 +499,12 @@ std::string BakePlan::json(int indent) const {
          (i + 1 < effects.size() ? "," : "") + nl;
   }
   o += pad(1) + "}," + nl;
+  // Only where there are seams, so that a plan without them is the same bytes as before.
+  if (seams.edges > 0)
+    o += pad(1) + "\"seamStitch\":" + sp + "{\"on\":" + sp + (seams.on ? "true" : "false") + "," + sp + "\"forced\":" + sp +
+         (seams.forced ? "true" : "false") + "," + sp + "\"edges\":" + sp + std::to_string(seams.edges) + "," + sp +
+         "\"instances\":" + sp + std::to_string(seams.instances) + "," + sp + "\"reason\":" + sp + jsonString(seams.reason) +
+         "}," + nl;
   o += pad(1) + "\"instances\":" + sp + "[" + nl;
   for (size_t i = 0; i < instances.size(); ++i) {
     const InstancePlan& ip = instances[i];

@@ -57,6 +57,7 @@ struct BakeSettings {
   UnwrapMode unwrap = UnwrapMode::Auto;
   double lightmapMinTexels = 16.0;
   double lightmapMinWidth = 1.0;
+  bool seamStitch = true;
   int threads = 0;
 };
 
@@ -74,9 +75,21 @@ struct InstancePlan {
   std::string reason;
 };
 
+// The seam stitch, a step of the lightmap between the radiosity and the encode (docs/bake.md
+// "Seams"), decided from the lightmapped meshes' UV seams (cooker/seams/seam_edges.h).
+struct SeamPlan {
+  bool on = false;
+  bool forced = false;      // --seam-stitch off
+  size_t edges = 0;         // smooth seam edges over the lightmapped instances
+  size_t instances = 0;     // lightmapped instances with at least one
+  size_t creases = 0;       // seams across hard edges, left alone
+  std::string reason;
+};
+
 struct BakePlan {
   BakeSettings settings;
   std::array<EffectDecision, kEffectCount> effects;
+  SeamPlan seams;
   std::vector<InstancePlan> instances;  // one per Scene::instances entry
   // Scene facts the decisions used.
   float meanAlbedo = 0.0f;      // area-weighted luma of the lightmapped surfaces' base colour
@@ -90,7 +103,7 @@ struct BakePlan {
 
   // The decisions and settings as JSON: same plan -> same bytes (no times, no paths).
   std::string json(int indent = 2) const;
-  // One line per effect, "name: on|off (forced): reason".
+  // One line per effect, "name: on|off (forced): reason", and the seam stitch's when lightmapped.
   std::vector<std::string> lines() const;
 };
 

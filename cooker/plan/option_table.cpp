@@ -282,6 +282,20 @@ std::vector<BakeOptionSpec> makeTable() {
                [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.lightmapMinWidth); },
                [](const O& o) { return numGiven(o.lightmapMinWidth, -1.0); },
                [](const S& s) { return num(s.lightmapMinWidth); }});
+  // Seams (docs/bake.md "Seams").
+  t.push_back({"seam-stitch", OptionType::Choice, "on|off", 0, 0, false, "on|off",
+               "Stitch chart seams: where a smooth surface is cut into two lightmap charts, the texels on both "
+               "sides are solved by least squares (after the radiosity, and again in the encoded codes) so that "
+               "the two lookups of a seam point agree and no seam shows; hard edges are left alone "
+               "(docs/bake.md \"Seams\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "on") o.seamStitch = true;
+                 else if (v == "off") o.seamStitch = false;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.seamStitch ? "" : "off"; },
+               [](const S& s) -> std::string { return s.seamStitch ? "on" : "off"; }});
   t.push_back({"effect", OptionType::List, "NAME=auto|on|off", 0, 0, false, "",
                "Force an effect on or off whatever the scene calls for (repeatable). NAME: emissive-pass, "
                "direct-light, bounces, lightmap, static-shadow, probes, skin, environment.",

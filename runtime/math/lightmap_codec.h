@@ -74,18 +74,29 @@ struct DecodedLightmapTexel {
   float shadowDf;      // distance-field value, 0.5 = shadow edge
 };
 
-inline DecodedLightmapTexel decodeLightmapTexel(const LightmapTexel8& t, float maxLuma) {
+// The decode of filtered texture values in [0, 1] (what texture2D returns from the two
+// pages: the GPU filters first, decodes after); decodeLightmapTexel is this on one texel.
+inline DecodedLightmapTexel decodeFilteredLightmapTexel(const glm::vec4& a, const glm::vec4& b, float maxLuma) {
   DecodedLightmapTexel d;
-  float q = decodeUnorm8(t.a[0]);
+  float q = a[0];
   float l0 = q * q * maxLuma;
   const float bound = float(kShL1Bound);
   glm::vec3 ratio;
-  for (int i = 0; i < 3; ++i) ratio[i] = (decodeUnorm8(t.a[1 + i]) * 2.0f - 1.0f) * bound;
+  for (int i = 0; i < 3; ++i) ratio[i] = (a[1 + i] * 2.0f - 1.0f) * bound;
   glm::vec3 l1 = ratio * l0;
   d.luma.c = {l0, l1.y, l1.z, l1.x};
-  d.chromaRgb = chromaToUnitLumaRgb(glm::vec2(decodeUnorm8(t.b[0]), decodeUnorm8(t.b[1])));
-  d.shadowDf = decodeUnorm8(t.b[2]);
+  d.chromaRgb = chromaToUnitLumaRgb(glm::vec2(b[0], b[1]));
+  d.shadowDf = b[2];
   return d;
+}
+
+inline DecodedLightmapTexel decodeLightmapTexel(const LightmapTexel8& t, float maxLuma) {
+  glm::vec4 a, b;
+  for (int i = 0; i < 4; ++i) {
+    a[i] = decodeUnorm8(t.a[size_t(i)]);
+    b[i] = decodeUnorm8(t.b[size_t(i)]);
+  }
+  return decodeFilteredLightmapTexel(a, b, maxLuma);
 }
 
 // RGB irradiance at a shading normal n (unit) from a decoded texel: what the shader computes.
