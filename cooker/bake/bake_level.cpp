@@ -310,21 +310,23 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     // Seams (docs/bake.md "Seams"): stitched in the float SH here and in the codes after the
     // encode, in the luma range of the lighting as baked, so that no other texel changes.
     std::optional<SeamSamples> seams;
+    SeamSystems seamSystems;
     StitchedTexels stitched;
     LumaRangeOptions lumaRange;
     if (plan.seams.on) {
       const auto seamStart = std::chrono::steady_clock::now();
       seams = sampleSeams(scene, atlas);
+      seamSystems = buildSeamSystems(*seams, lighting.valid);
       lumaRange.fixed = lightmapLumaRange(lighting, texels);
-      const SeamStitchStats st1 = stitchLightmapSeams(lighting, *seams, {}, &stitched);
+      stitchLightmapSeams(lighting, seamSystems, &stitched);
       SeamReport& sr = report.seams;
       sr.stitched = true;
       sr.edges = seams->edges;
       sr.instances = seams->instances;
       sr.creases = seams->creases;
-      sr.pairs = st1.pairs;
-      sr.skippedPairs = st1.skippedPairs;
-      sr.texels = st1.texels;
+      sr.pairs = seamSystems.pairs;
+      sr.skippedPairs = seamSystems.skippedPairs;
+      sr.texels = seamSystems.texels;
       sr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
       timer.done("seam stitch");
     }
@@ -355,15 +357,18 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     if (seams) {
       timer.done("encode");
       const auto seamStart = std::chrono::steady_clock::now();
-      const SeamStitchStats st2 = stitchEncodedSeams(encoded, lighting.valid, *seams);
+      // The pages as the bake without the stitch makes them (the same luma range): the
+      // irradiance range gaps are measured against, and the "before" of the report.
+      const std::vector<format::LightmapPage> before =
+          unstitchedPages(levelPages(encoded), stitched, texels, encoded.maxLuma);
+      const glm::vec3 range = decodedIrradianceRange(before, encoded.maxLuma, texels);
+      const EncodedStitchStats st2 = stitchEncodedSeams(encoded, seamSystems, range);
       SeamReport& sr = report.seams;
-      sr.codeMoves = st2.codeMoves;
+      sr.codeMoves = st2.codeMoves + st2.decodedMoves;
       sr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
       timer.doneAgain("seam stitch");
       // The measure: the same pairs decoded from the texels as baked and as stitched.
       const std::vector<format::LightmapPage> after = levelPages(encoded);
-      const std::vector<format::LightmapPage> before = unstitchedPages(after, stitched, texels, encoded.maxLuma);
-      const glm::vec3 range = decodedIrradianceRange(after, encoded.maxLuma, texels);
       sr.before = measureSeamDiscontinuity(*seams, before, encoded.maxLuma, range, lighting.valid);
       sr.after = measureSeamDiscontinuity(*seams, after, encoded.maxLuma, range, lighting.valid);
       for (size_t pg = 0; pg < stitched.size(); ++pg)

@@ -84,9 +84,11 @@ void printReport(const std::string& outPath, const format::Level& level, const c
   if (const cook::SeamReport& sr = report.seams; sr.stitched)
     std::printf("  seams: %zu edges in %zu instances (%zu on hard edges left alone), %zu pairs (%zu reading texels "
                 "without lighting), %zu texels stitched (largest change %.3g of the range), %zu code moves; decoded gap "
-                "max %.3g -> %.3g, mean %.3g -> %.3g of the range; %.2f s\n",
+                "max %.3g -> %.3g, mean %.3g -> %.3g of the range (%zu -> %zu pairs above 1/255; at 45° normals max "
+                "%.3g -> %.3g); %.2f s\n",
                 sr.edges, sr.instances, sr.creases, sr.pairs, sr.skippedPairs, sr.texels, sr.maxTexelChange, sr.codeMoves,
-                sr.before.max, sr.after.max, sr.before.mean, sr.after.mean, sr.seconds);
+                sr.before.max, sr.after.max, sr.before.mean, sr.after.mean, sr.before.visible, sr.after.visible,
+                sr.before.maxTilted, sr.after.maxTilted, sr.seconds);
   std::printf("  probes: %zu (%zu invalid) in %zu grid(s)\n", report.probes, report.invalidProbes, level.probeGrids.size());
   std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
               report.clippedL1);

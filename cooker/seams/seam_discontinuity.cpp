@@ -20,6 +20,13 @@ math::LightmapTexel8 texelBytes(const format::LightmapPage& page, size_t i) {
 
 }  // namespace
 
+SeamPairNormals seamPairNormals(const glm::vec3& normal) {
+  const glm::vec3 other = std::fabs(normal.y) < 0.9f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::vec3 t = glm::normalize(glm::cross(normal, other)), b = glm::cross(normal, t);
+  return {{normal, glm::normalize(normal + t), glm::normalize(normal - t), glm::normalize(normal + b),
+           glm::normalize(normal - b)}};
+}
+
 glm::vec3 decodedIrradianceRange(const std::vector<format::LightmapPage>& pages, float maxLuma, const TexelSet& texels) {
   glm::vec3 range(0.0f);
   for (size_t pg = 0; pg < pages.size() && pg < texels.pages.size(); ++pg)
@@ -58,13 +65,21 @@ SeamDiscontinuity measureSeamDiscontinuity(const SeamSamples& seams, const std::
       for (int k = 0; k < f.count; ++k) lit &= hasLighting[size_t(s.page)][f.texel[size_t(k)]] != 0;
     if (!lit) continue;
     const format::LightmapPage& page = pages[size_t(s.page)];
-    const glm::vec3 gap = glm::abs(decodedIrradianceAt(page, s.side[0], maxLuma, s.normal) -
-                                   decodedIrradianceAt(page, s.side[1], maxLuma, s.normal));
-    double worst = 0.0;
-    for (int c = 0; c < 3; ++c)
-      if (range[c] > 0.0f) worst = std::max(worst, double(gap[c]) / double(range[c]));
-    d.max = std::max(d.max, worst);
-    sum += worst;
+    const SeamPairNormals normals = seamPairNormals(s.normal);
+    for (int k = 0; k < 5; ++k) {
+      const glm::vec3 gap = glm::abs(decodedIrradianceAt(page, s.side[0], maxLuma, normals.n[k]) -
+                                     decodedIrradianceAt(page, s.side[1], maxLuma, normals.n[k]));
+      double worst = 0.0;
+      for (int c = 0; c < 3; ++c)
+        if (range[c] > 0.0f) worst = std::max(worst, double(gap[c]) / double(range[c]));
+      if (k > 0) {
+        d.maxTilted = std::max(d.maxTilted, worst);
+        continue;
+      }
+      d.max = std::max(d.max, worst);
+      d.visible += worst > 1.0 / 255.0;
+      sum += worst;
+    }
     ++d.pairs;
   }
   d.mean = d.pairs ? sum / double(d.pairs) : 0.0;

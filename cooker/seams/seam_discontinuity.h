@@ -3,6 +3,8 @@
 // result as the runtime's shader does (filter first, decode after; lightmap_codec.h), the
 // irradiance evaluated along the pair's normal; the gap is the largest RGB channel of
 // |E_A − E_B| over that channel's range, the brightest decoded irradiance of any valid texel.
+// The same gap at normals tilted 45° from the pair's says whether the directional part (L1)
+// agrees too, as normal-mapped shading reads it.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +22,15 @@ namespace glim::cook {
 struct SeamDiscontinuity {
   size_t pairs = 0;              // pairs measured (those reading only texels with lighting)
   double max = 0.0, mean = 0.0;  // gap / range
+  size_t visible = 0;            // pairs whose gap is above 1/255 of the range
+  double maxTilted = 0.0;        // the largest gap at the four tilted normals
 };
+
+// A pair's normal and the four normals 45° from it (towards ± two tangents).
+struct SeamPairNormals {
+  glm::vec3 n[5];
+};
+SeamPairNormals seamPairNormals(const glm::vec3& normal);
 
 // Per RGB channel, the largest decoded irradiance at a valid texel's normal.
 glm::vec3 decodedIrradianceRange(const std::vector<format::LightmapPage>& pages, float maxLuma, const TexelSet& texels);

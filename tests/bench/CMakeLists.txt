@@ -20,3 +20,8 @@ glim_add_executable(bench_unwrap bench_unwrap.cpp)
 target_link_libraries(bench_unwrap PRIVATE glim_unwrap glim_atlas glim_import)
 target_include_directories(bench_unwrap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unwrap)
 target_compile_definitions(bench_unwrap PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
+
+# The seam stitch on FlightHelmet: decoded seam gap as baked, float-stitched and code-stitched, and time.
+glim_add_executable(bench_seams bench_seams.cpp)
+target_link_libraries(bench_seams PRIVATE glim_bake glim_seams glim_plan glim_import)
+target_compile_definitions(bench_seams PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")

@@ -191,10 +191,11 @@ TEST(SeamStitch, MakesPairsAgreeAndMovesOnlyTheirTexels) {
   }
   const std::vector<math::Sh1Rgb> baked = lighting.sh[0];
   StitchedTexels original;
-  const SeamStitchStats st = stitchLightmapSeams(lighting, seams, {}, &original);
-  EXPECT_EQ(st.pairs, 12u);
+  const SeamSystems systems = buildSeamSystems(seams, lighting.valid);
+  stitchLightmapSeams(lighting, systems, &original);
+  EXPECT_EQ(systems.pairs, 12u);
   ASSERT_EQ(original.size(), 1u);
-  EXPECT_EQ(original[0].size(), st.texels);
+  EXPECT_EQ(original[0].size(), systems.texels);
   auto lookupIn = [](const std::vector<math::Sh1Rgb>& sh, const TexelFootprint& f) {
     double v = 0.0;
     for (int k = 0; k < f.count; ++k) v += f.weight[size_t(k)] * sh[f.texel[size_t(k)]].c[0].r;
@@ -221,7 +222,7 @@ TEST(SeamStitch, MakesPairsAgreeAndMovesOnlyTheirTexels) {
   // A texel without lighting in a footprint: the pair is left alone, and its texels with it.
   lighting.sh[0] = baked;
   lighting.valid[0][size_t(1 * 8 + 1)] = 0;
-  const SeamStitchStats skipped = stitchLightmapSeams(lighting, seams);
+  const SeamSystems skipped = buildSeamSystems(seams, lighting.valid);
   EXPECT_GT(skipped.skippedPairs, 0u);
   EXPECT_EQ(skipped.pairs + skipped.skippedPairs, 12u);
 }
