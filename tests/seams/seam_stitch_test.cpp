@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "bake_scenes.h"
+#include "cooker/atlas/atlas.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/pack/encode_level.h"
 #include "cooker/plan/option_table.h"
@@ -15,6 +16,7 @@
 #include "cooker/seams/seam_edges.h"
 #include "cooker/seams/seam_samples.h"
 #include "cooker/seams/seam_stitch.h"
+#include "cooker/texels/texels.h"
 #include "cooker/unwrap/unwrap.h"
 
 namespace {
@@ -173,6 +175,39 @@ TEST(SeamSamples, BilinearFootprintIsTheGpuFilter) {
   EXPECT_NEAR(corner.weight[0], 1.0f, 1e-6f);
 }
 
+TEST(SeamSamples, PairsReadTheSameSurfacePointOnBothSides) {
+  // The unwrapped cylinder's charts are turned and packed apart: each pair's two lookups of
+  // the texels' positions (where both read surface texels only) land on one point.
+  {
+    const Scene s = cylinderScene(false);
+    AtlasOptions ao;
+    ao.texelsPerMeter = 8.0f;
+    auto atlas = packAtlas(s, ao);
+    ASSERT_TRUE(atlas.ok()) << atlas.message();
+    const TexelSet texels = rasterizeTexels(s, *atlas);
+    const SeamSamples seams = sampleSeams(s, *atlas);
+    ASSERT_FALSE(seams.samples.empty());
+    size_t measured = 0;
+    for (const SeamSample& sm : seams.samples) {
+      glm::dvec3 at[2];
+      bool surface = true;
+      for (int side = 0; side < 2; ++side) {
+        at[side] = glm::dvec3(0.0);
+        for (int k = 0; k < sm.side[side].count; ++k) {
+          const LightmapTexel& t = texels.pages[size_t(sm.page)].texels[sm.side[side].texel[size_t(k)]];
+          surface &= t.valid();
+          at[side] += double(sm.side[side].weight[size_t(k)]) * glm::dvec3(t.position);
+        }
+      }
+      if (!surface) continue;
+      ++measured;
+      EXPECT_LT(glm::length(at[0] - at[1]) * 8.0, 0.75) << "texels apart";
+      EXPECT_GT(double(glm::dot(glm::normalize(glm::vec3(at[0].x, 0.0, at[0].z)), sm.normal)), 0.95);
+    }
+    EXPECT_GT(measured, 5u);
+  }
+}
+
 TEST(SeamStitch, MakesPairsAgreeAndMovesOnlyTheirTexels) {
   // One 8×8 page, a constant field with two unrelated values at the two "sides" of a seam.
   LightmapLighting lighting;
@@ -235,11 +270,12 @@ TEST(SeamStitch, CylinderSeamDecodesToTheSameIrradianceOnBothSides) {
   ASSERT_GE(off.gap.pairs, 24u) << "3 per texel along 8 texels";
   EXPECT_EQ(on.gap.pairs, off.gap.pairs) << "every pair reads lit texels";
   std::printf("cylinder (hand UV1): gap max %.5f mean %.5f before, max %.5f mean %.5f after (1/255 = %.5f); "
-              "report: %zu texels stitched, largest change %.4f, %zu code moves\n",
-              off.gap.max, off.gap.mean, on.gap.max, on.gap.mean, 1.0 / 255.0, on.report.seams.texels,
-              on.report.seams.maxTexelChange, on.report.seams.codeMoves);
+              "at 45° normals max %.5f before, %.5f after; report: %zu texels stitched, largest change %.4f, %zu code moves\n",
+              off.gap.max, off.gap.mean, on.gap.max, on.gap.mean, 1.0 / 255.0, off.gap.maxTilted, on.gap.maxTilted,
+              on.report.seams.texels, on.report.seams.maxTexelChange, on.report.seams.codeMoves);
   EXPECT_GT(off.gap.max, 1.0 / 255.0) << "the bake alone leaves a visible seam";
   EXPECT_LE(on.gap.max, 1.0 / 255.0);
+  EXPECT_LE(on.gap.maxTilted, 1.0 / 255.0) << "the direction agrees too (normal-mapped shading)";
   EXPECT_LT(on.gap.mean, off.gap.mean);
   // The bake's own measure agrees with this one.
   EXPECT_TRUE(on.report.seams.stitched);
@@ -270,11 +306,13 @@ TEST(SeamStitch, UnwrappedCylinderSeamsAgreeToo) {
   const SeamBake off = bakeAndMeasure(s, cylinderOptions(false));
   const SeamBake on = bakeAndMeasure(s, cylinderOptions(true));
   ASSERT_GE(off.seams.edges, 8u) << "at least two cuts of four rows";
-  std::printf("cylinder (unwrapped, %zu seam edges): gap max %.5f mean %.5f before, max %.5f mean %.5f after\n",
-              off.seams.edges, off.gap.max, off.gap.mean, on.gap.max, on.gap.mean);
+  std::printf("cylinder (unwrapped, %zu seam edges): gap max %.5f mean %.5f before, max %.5f mean %.5f after; "
+              "at 45° normals max %.5f before, %.5f after\n",
+              off.seams.edges, off.gap.max, off.gap.mean, on.gap.max, on.gap.mean, off.gap.maxTilted, on.gap.maxTilted);
   EXPECT_EQ(on.gap.pairs, off.gap.pairs);
   EXPECT_GT(off.gap.max, 1.0 / 255.0);
   EXPECT_LE(on.gap.max, 1.0 / 255.0);
+  EXPECT_LE(on.gap.maxTilted, 1.0 / 255.0);
 }
 
 TEST(SeamStitch, HardEdgedBoxIsNotSmearedAndBakesTheSameBytes) {
