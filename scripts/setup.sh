@@ -18,6 +18,8 @@ packages=(
   libembree-dev                     # CPU ray tracing for the bake
   libeigen3-dev                     # least-squares fitting (skin)
   glslang-tools                     # validates every ESSL 1.00 / GLSL 330 shader
+  libxxhash-dev                     # content keys of the distributed bake's work files
+  slurm-wlm munge                   # the distributed bake's test on a one-node Slurm cluster
 )
 
 missing=()

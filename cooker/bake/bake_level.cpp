@@ -150,7 +150,7 @@ bool sameAtlas(const AtlasLayout& a, const AtlasLayout& b) {
 }
 
 Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, const BakeOptions& options,
-                                   AtlasLayout atlasIn, BakeDetail* detail) {
+                                   AtlasLayout atlasIn, BakeDetail* detail, const BakeHooks& hooks) {
   const std::string name = sceneName(scene);
   const BakeSettings& st = plan.settings;
   BakedLighting out;
@@ -177,7 +177,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
   if (lightmapped || probes) {
     auto c = makeEmbreeCapture(scene);
     if (!c) return makeError(name + ": " + c.message());
-    capture = std::move(*c);
+    capture = hooks.wrapCapture ? hooks.wrapCapture(std::move(*c), atlas) : std::move(*c);
     timer.done("ray-tracing scene");
   }
   report.cubeResolution = st.cubeResolution;
@@ -211,6 +211,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     report.notes.push_back("lightmap: skipped, " + why);
     setMeta("lighting", "not baked: " + why);
   } else {
+    if (hooks.stageStarts) hooks.stageStarts("texels");
     texels = rasterizeTexels(scene, atlas);
     BackFaceOptions bo;
     bo.threads = st.threads;
@@ -258,6 +259,8 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
       ro.progress = [&](int pass, size_t done, size_t all) {
         options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
       };
+    ro.passStarts = hooks.radiosityPassStarts;
+    if (hooks.stageStarts) hooks.stageStarts("radiosity");
     lighting = bakeLightmap(scene, atlas, texels, *capture, ro);
     for (const std::string& n : lighting.notes) report.notes.push_back(n);
     report.passes = lighting.passes;
@@ -268,8 +271,11 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
 
     std::vector<std::vector<uint8_t>> shadowDf;
     if (shadowMap && plan.on(Effect::StaticShadow)) {
-      auto df = bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
-                                        capture.get(), dfo);
+      auto bakeDf = [&] {
+        return bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
+                                       capture.get(), dfo);
+      };
+      auto df = hooks.distanceField ? hooks.distanceField(bakeDf) : bakeDf();
       if (!df) return df.error();
       distanceField = std::move(*df);
       shadowDf = distanceField->pages;
@@ -331,6 +337,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     po.placement.wholeSceneVolume = plan[Effect::Probes].forced;
     if (options.progress)
       po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
+    if (hooks.stageStarts) hooks.stageStarts("probes");
     SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
     if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
     auto pb = bakeProbes(scene, *capture, finalRadiance(scene, atlas, lighting), sunVisible, po);
@@ -462,7 +469,10 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
 
 Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
                                               const std::vector<format::Target>& targets,
-                                              std::vector<BakeReport>& reports, BakeDetail* detail) {
+                                              std::vector<BakeReport>& reports, BakeDetail* detail,
+                                              const BakeHooks* hooks) {
+  const BakeHooks none;
+  const BakeHooks& hook = hooks ? *hooks : none;
   const auto start = std::chrono::steady_clock::now();
   reports.assign(targets.size(), BakeReport{});
   if (targets.empty()) return makeError(sceneName(scene) + ": no target to bake for");
@@ -478,7 +488,7 @@ Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOpti
     for (size_t b = 0; b < bakes.size(); ++b)
       if (sameAtlas(bakes[b].atlas, *atlas)) found = b;
     if (found == bakes.size()) {
-      auto lit = bakeLighting(scene, *plan, options, std::move(*atlas), bakes.empty() ? detail : nullptr);
+      auto lit = bakeLighting(scene, *plan, options, std::move(*atlas), bakes.empty() ? detail : nullptr, hook);
       if (!lit) return lit.error();
       bakes.push_back(std::move(*lit));
       ownerOf.push_back(t);
@@ -487,6 +497,7 @@ Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOpti
     }
     bakeOf[t] = found;
   }
+  if (hook.stageStarts) hook.stageStarts("pack");
   for (size_t t = 0; t < targets.size(); ++t) {
     BakeReport& r = reports[t];
     const bool shared = r.sharedLighting;

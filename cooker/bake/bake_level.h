@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cooker/bake/bake_hooks.h"
 #include "cooker/import/scene.h"
 #include "cooker/pack/pack_scene.h"
 #include "cooker/plan/bake_plan.h"
@@ -80,9 +81,11 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
 // Bakes the lighting once and packs every target of `targets` from it: a target whose
 // lightmap page limit gives a different atlas gets a bake of its own (reports[i].notes says
 // so). Each level is byte for byte what bakeLevel() makes for that target alone.
-// `reports` gets one report per target.
+// `reports` gets one report per target. `hooks` (bake_hooks.h) may stand between the stages
+// and their work; the bytes are the same with or without them.
 Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
                                               const std::vector<format::Target>& targets,
-                                              std::vector<BakeReport>& reports, BakeDetail* detail = nullptr);
+                                              std::vector<BakeReport>& reports, BakeDetail* detail = nullptr,
+                                              const BakeHooks* hooks = nullptr);
 
 }  // namespace glim::cook

@@ -1,5 +1,5 @@
-glim_add_executable(glimcook main.cpp bake_command.cpp plan_command.cpp sweep_command.cpp import_for_bake.cpp inspect_command.cpp pack_command.cpp verify_command.cpp)
-foreach(lib glim_import glim_format glim_pack glim_plan glim_unwrap glim_bake)
+glim_add_executable(glimcook main.cpp bake_command.cpp plan_command.cpp sweep_command.cpp import_for_bake.cpp inspect_command.cpp pack_command.cpp verify_command.cpp shard_command.cpp)
+foreach(lib glim_import glim_format glim_pack glim_plan glim_unwrap glim_bake glim_distribute)
   if(TARGET ${lib})
     target_link_libraries(glimcook PRIVATE ${lib})
   endif()

@@ -64,8 +64,10 @@ class Progress {
 };
 
 
-void printReport(const std::string& outPath, const format::Level& level, const cook::BakeReport& report,
-                 const cook::BakeOptions& options) {
+}  // namespace
+
+void printBakeReport(const std::string& outPath, const format::Level& level, const cook::BakeReport& report,
+                     const cook::BakeOptions& options) {
   std::printf("%s: target %s%s\n", outPath.c_str(), format::targetName(level.target),
               report.sharedLighting ? " (lighting shared with an earlier target: same atlas)" : "");
   std::printf("  lightmap: %d page(s) of %d², occupancy %.1f%%, %s\n", report.pages, report.pageSize,
@@ -103,7 +105,45 @@ void printReport(const std::string& outPath, const format::Level& level, const c
   if (!options.dumpDir.empty()) std::printf("  dump: %s\n", options.dumpDir.c_str());
 }
 
-}  // namespace
+Status bakeOutputs(const std::string& scenePath, const std::string& outPath, const cook::BakeOptions& options,
+                   std::vector<std::string>& outputs) {
+  std::vector<format::Target> targets = options.targets;
+  if (targets.empty()) targets.push_back(options.pack.target);
+  outputs.clear();
+  if (targets.size() == 1) {
+    outputs.push_back(outPath);
+    return {};
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(outPath, ec);
+  if (ec) return makeError(outPath + ": cannot create the output directory: " + ec.message());
+  const std::string stem = std::filesystem::path(scenePath).stem().string();
+  for (format::Target t : targets)
+    outputs.push_back((std::filesystem::path(outPath) / (stem + "-" + format::targetName(t) + ".glim")).string());
+  return {};
+}
+
+std::vector<std::string> manifestArgs(int argc, char** argv, int first) {
+  std::vector<std::string> args;
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-o" || a == "--output") {
+      ++i;
+      continue;
+    }
+    const cook::BakeOptionSpec* spec = a.size() > 2 && a[0] == '-' && a[1] == '-' ? cook::findBakeOption(a) : nullptr;
+    if (!spec) continue;  // the scene
+    const bool value = spec->type != cook::OptionType::Flag;
+    const std::string name(spec->name);
+    if (name == "work-dir" || name == "shards" || name == "resume" || name == "threads") {
+      i += value ? 1 : 0;
+      continue;
+    }
+    args.push_back(a);
+    if (value && i + 1 < argc) args.push_back(argv[++i]);
+  }
+  return args;
+}
 
 int runBake(int argc, char** argv) {
   std::string scenePath, outPath;
@@ -130,7 +170,16 @@ int runBake(int argc, char** argv) {
   if (outPath.empty()) return usage("no output given (-o LEVEL.glim)");
   std::vector<format::Target> targets = options.targets;
   if (targets.empty()) targets.push_back(options.pack.target);
-  const bool manyTargets = targets.size() > 1;
+  if (options.workDir.empty() && (options.shards > 0 || options.resume))
+    return usage(std::string(options.resume ? "--resume" : "--shards") + " needs --work-dir DIR");
+  if (!options.workDir.empty()) {
+    std::vector<std::string> outputs;
+    if (Status st = bakeOutputs(scenePath, outPath, options, outputs); !st) {
+      std::fprintf(stderr, "glimcook bake: %s\n", st.message().c_str());
+      return 2;
+    }
+    return runDistributedBake(scenePath, outputs, manifestArgs(argc, argv, 1), options);
+  }
 
   int exitCode = 0;
   auto scene = importForBake("bake", scenePath, options, true, exitCode);
@@ -145,19 +194,9 @@ int runBake(int argc, char** argv) {
   std::fflush(stdout);
 
   std::vector<std::string> outputs;
-  if (manyTargets) {
-    std::error_code ec;
-    std::filesystem::create_directories(outPath, ec);
-    if (ec) {
-      std::fprintf(stderr, "glimcook bake: %s: cannot create the output directory: %s\n", outPath.c_str(),
-                   ec.message().c_str());
-      return 2;
-    }
-    const std::string stem = std::filesystem::path(scenePath).stem().string();
-    for (format::Target t : targets)
-      outputs.push_back((std::filesystem::path(outPath) / (stem + "-" + format::targetName(t) + ".glim")).string());
-  } else {
-    outputs.push_back(outPath);
+  if (Status st = bakeOutputs(scenePath, outPath, options, outputs); !st) {
+    std::fprintf(stderr, "glimcook bake: %s\n", st.message().c_str());
+    return 2;
   }
 
   Progress progress;
@@ -179,7 +218,7 @@ int runBake(int argc, char** argv) {
     for (const auto& w : reports[t].warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     for (const auto& [k, v] : level.meta.entries)
       if (k == "warning") std::fprintf(stderr, "warning: %s\n", v.c_str());
-    printReport(outputs[t], level, reports[t], options);
+    printBakeReport(outputs[t], level, reports[t], options);
   }
   return 0;
 }

@@ -18,6 +18,7 @@ constexpr Command kCommands[] = {
     {"sweep", glim::cli::runSweep, "sweep SCENE --vary KNOB=V1,V2 --out DIR [bake options]   error against bake time, per setting"},
     {"plan", glim::cli::runPlan, "plan SCENE [--json] [bake options]   what a bake would do, why, and what it would cost"},
     {"pack", glim::cli::runPack, "pack SCENE -o LEVEL.glim [--target ios|mac|pc]   geometry, materials, instances, cameras (no baked lighting)"},
+    {"shard", glim::cli::runShard, "shard init|next|run|merge DIR ...   the steps of a distributed bake (docs/distributed.md)"},
     {"verify", glim::cli::runVerify, "verify LEVEL.glim [--json]   validate a cooked level, print its sections"},
 };
 

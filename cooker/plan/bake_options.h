@@ -76,6 +76,11 @@ struct BakeOptions {
   std::string sky;             // --sky R,G,B | FILE: replaces the scene's sky ("" = the scene's)
   std::string sun;             // --sun AZIMUTH,ELEVATION[,R,G,B]: replaces the scene's sun
   std::string dumpDir;         // "" = no dump
+  // Distributed bake (docs/distributed.md): the work directory, shards per step (0 = not
+  // given: 1), and whether to continue the bake in the directory. None changes the bytes.
+  std::string workDir;         // --work-dir DIR; "" = the single-process bake
+  int shards = 0;              // --shards N
+  bool resume = false;         // --resume
   // Called with a stage name and its progress in [0, 1]; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;
 

@@ -333,6 +333,29 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) { return o.dumpDir; },
                nullptr});
+  t.push_back({"work-dir", OptionType::Text, "DIR", 0, 0, false, "",
+               "Bake through the distributed protocol in DIR (docs/distributed.md): every step's results are "
+               "kept there, a bake that was killed goes on from them (--resume), and a bake run again redoes only "
+               "the steps whose inputs changed. The levels are the same bytes as without it.",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 if (v.empty()) return makeError("a directory");
+                 o.workDir = v;
+                 return {};
+               },
+               [](const O& o) { return o.workDir; },
+               nullptr});
+  t.push_back({"shards", OptionType::Int, "N", 1, 1024, false, "",
+               "With --work-dir: split every capture step into N shards, each run by a worker process of its "
+               "own on this machine (Slurm and Kubernetes run the same steps: docs/distributed.md).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.shards); },
+               [](const O& o) { return intGiven(o.shards, 0); },
+               nullptr});
+  t.push_back({"resume", OptionType::Flag, "", 0, 0, false, "",
+               "With --work-dir: continue the bake in DIR after its driver was killed; refused when DIR holds "
+               "another bake (other scene, outputs or options).",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.resume = true; return {}; },
+               [](const O& o) -> std::string { return o.resume ? "on" : ""; },
+               nullptr});
   return t;
 }
 

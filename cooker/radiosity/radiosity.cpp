@@ -508,6 +508,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   // share: of the first pass's rays (laterPassRays); 1 = as configured.
   auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters, double share) {
     auto start = std::chrono::steady_clock::now();
+    if (options.passStarts) options.passStarts(pass, lo, seesEmitters);
     CaptureOptions passOptions = co;
     if (share < 1.0) {
       if (co.sampler == CaptureSampler::Hemisphere) {

@@ -73,6 +73,11 @@ struct RadiosityOptions {
   int dilationPasses = 4;
   // Progress of the pass in flight: (pass, points done, points in all); may be empty.
   std::function<void(int, size_t, size_t)> progress;
+  // Called as each pass begins, before its captures: the pass, every bake point's outgoing
+  // radiance that its captures see at hits, and whether they see the emitters (sky, shape
+  // lights). Everything a pass's captures depend on beyond the scene and their own points and
+  // options; cooker/distribute keys the pass's work files by it. May be empty.
+  std::function<void(int pass, const std::vector<glm::vec3>& lo, bool seesEmitters)> passStarts;
 };
 
 struct PassReport {
