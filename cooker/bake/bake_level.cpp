@@ -182,25 +182,31 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
   }
   report.cubeResolution = st.cubeResolution;
 
-  std::optional<ShadowMap> shadowMap;
   DistanceFieldOptions dfo;
   dfo.mode = st.staticShadowRays ? DistanceFieldOptions::Mode::Rays : DistanceFieldOptions::Mode::ShadowMap;
   dfo.threads = st.threads;
-  if (shadowMapNeeded) {
-    ShadowMapOptions mo;
-    mo.resolution = st.shadowMapResolution;
-    mo.threads = st.threads;
-    auto map = renderSunShadowMap(scene, mo);
-    if (map) {
-      shadowMap = std::move(*map);
-      report.work.shadowMapTexels = uint64_t(shadowMap->size) * uint64_t(shadowMap->size);
-      timer.done("shadow map");
-    } else {
-      report.notes.push_back("static shadow: skipped, " + map.message());
+  // Rendered where it is first needed: a bake whose radiosity comes from a work directory
+  // (bake_hooks.h) does not render it for the passes.
+  std::optional<ShadowMap> shadowMap;
+  bool shadowMapTried = !shadowMapNeeded;
+  auto sunShadowMap = [&]() -> const ShadowMap* {
+    if (!shadowMapTried) {
+      shadowMapTried = true;
+      ShadowMapOptions mo;
+      mo.resolution = st.shadowMapResolution;
+      mo.threads = st.threads;
+      auto map = renderSunShadowMap(scene, mo);
+      if (map) {
+        shadowMap = std::move(*map);
+        report.work.shadowMapTexels = uint64_t(shadowMap->size) * uint64_t(shadowMap->size);
+        timer.done("shadow map");
+      } else {
+        report.notes.push_back("static shadow: skipped, " + map.message());
+      }
     }
-  } else {
-    report.notes.push_back("static shadow: skipped, " + plan[Effect::StaticShadow].reason);
-  }
+    return shadowMap ? &*shadowMap : nullptr;
+  };
+  if (!shadowMapNeeded) report.notes.push_back("static shadow: skipped, " + plan[Effect::StaticShadow].reason);
 
   LightmapLighting lighting;
   TexelSet texels;
@@ -270,7 +276,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     timer.done("radiosity");
 
     std::vector<std::vector<uint8_t>> shadowDf;
-    if (shadowMap && plan.on(Effect::StaticShadow)) {
+    if (plan.on(Effect::StaticShadow) && sunShadowMap()) {
       auto bakeDf = [&] {
         return bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
                                        capture.get(), dfo);
@@ -339,7 +345,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
       po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
     if (hooks.stageStarts) hooks.stageStarts("probes");
     SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
-    if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
+    if (sunShadowMap()) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
     auto pb = bakeProbes(scene, *capture, finalRadiance(scene, atlas, lighting), sunVisible, po);
     if (!pb) return makeError(name + ": " + pb.message());
     for (const std::string& n : pb->notes) report.notes.push_back(n);

@@ -329,7 +329,7 @@ int runDistributedBake(const std::string& scenePath, const std::vector<std::stri
   std::map<uint64_t, bool> ranHere;
   for (const WorkOp& op : ran) ranHere[op.ordinal] = true;
   std::vector<std::pair<std::string, std::pair<int, int>>> stages;  // stage -> (run, taken)
-  size_t computed = 0;
+  size_t computed = 0, operations = 0;
   for (const auto& rec : all) {
     if (rec.op.kind == WorkOp::Kind::Pack) continue;
     const std::string stage = stageOf(rec.op.label);
@@ -337,10 +337,10 @@ int runDistributedBake(const std::string& scenePath, const std::vector<std::stri
     const bool here = ranHere.count(rec.op.ordinal) > 0;
     (here ? stages.back().second.first : stages.back().second.second)++;
     computed += here;
+    ++operations;
   }
   std::printf("re-bake: %zu of %zu operations run in this bake, %zu taken from %s; %llu capture rays traced\n", computed,
-              all.empty() ? size_t(0) : all.size() - 1, all.empty() ? size_t(0) : all.size() - 1 - computed, dir.c_str(),
-              (unsigned long long)raysThisBake);
+              operations, operations - computed, dir.c_str(), (unsigned long long)raysThisBake);
   for (const auto& [stage, counts] : stages)
     std::printf("  %s: %s (%d run, %d taken)\n", stage.c_str(),
                 counts.first == 0 ? "unchanged, taken" : counts.second == 0 ? "inputs changed, run" : "partly run",
