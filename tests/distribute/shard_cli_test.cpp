@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kBin = GLIM_BIN_DIR;
-const std::string kOptions = "--quality draft --texels-per-meter 3";
+const std::string kOptions = "--quality draft --texels-per-meter 2 --bounces 1";
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 

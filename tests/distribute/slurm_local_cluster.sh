@@ -7,7 +7,7 @@
 # fails with that daemon's own log; it never skips.
 #   tests/distribute/slurm_local_cluster.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
-bin=$1 src=$2
+bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 fail() {
   echo "FAIL: $*" >&2
   exit 1
@@ -103,7 +103,7 @@ echo "slurm: node $host idle ($cpus CPUs)"
 
 # The sample level, baked once locally without the protocol, and by the sbatch script.
 "$bin/glim-make-sample" courtyard -o "$tmp/bake/sample" >/dev/null || fail "glim-make-sample failed"
-opts=(--quality draft --texels-per-meter 3)
+opts=(--quality draft --texels-per-meter 2 --bounces 1)
 "$bin/glimcook" bake "$tmp/bake/sample/courtyard.gltf" -o "$tmp/bake/local.glim" "${opts[@]}" >"$tmp/log/local-bake.log" 2>&1 ||
   { tail "$tmp/log/local-bake.log" >&2; fail "local bake failed"; }
 export GLIMCOOK="$bin/glimcook"
