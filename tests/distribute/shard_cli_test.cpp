@@ -27,16 +27,16 @@ namespace fs = std::filesystem;
 const std::string kBin = GLIM_BIN_DIR;
 const std::string kOptions = "--quality draft --texels-per-meter 2 --bounces 1";
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string shellQuote(const std::string& s) { return "'" + s + "'"; }
 
-struct Run {
+struct Proc {
   int code = -1;
   std::string out;
 };
 
 // Runs a shell command, stdout and stderr together.
-Run sh(const std::string& command) {
-  Run r;
+Proc sh(const std::string& command) {
+  Proc r;
   FILE* p = popen((command + " 2>&1").c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -58,10 +58,10 @@ class ShardCli : public testing::Test {
   static void SetUpTestSuite() {
     char tmpl[] = "/tmp/glim-shard-cli-XXXXXX";
     root_ = mkdtemp(tmpl);
-    Run make = sh(kBin + "/glim-make-sample courtyard -o " + quoted(root_ + "/sample"));
+    Proc make = sh(kBin + "/glim-make-sample courtyard -o " + shellQuote(root_ + "/sample"));
     ASSERT_EQ(make.code, 0) << make.out;
     scene_ = root_ + "/sample/courtyard.gltf";
-    Run bake = sh(kBin + "/glimcook bake " + quoted(scene_) + " -o " + quoted(root_ + "/plain.glim") + " " + kOptions);
+    Proc bake = sh(kBin + "/glimcook bake " + shellQuote(scene_) + " -o " + shellQuote(root_ + "/plain.glim") + " " + kOptions);
     ASSERT_EQ(bake.code, 0) << bake.out;
     plain_ = fileBytes(root_ + "/plain.glim");
   }
@@ -74,8 +74,8 @@ class ShardCli : public testing::Test {
   }
 
   static std::string bakeCommand(const std::string& work, const std::string& out, const std::string& extra) {
-    return kBin + "/glimcook bake " + quoted(scene_) + " -o " + quoted(out) + " " + kOptions + " --work-dir " +
-           quoted(work) + " " + extra;
+    return kBin + "/glimcook bake " + shellQuote(scene_) + " -o " + shellQuote(out) + " " + kOptions + " --work-dir " +
+           shellQuote(work) + " " + extra;
   }
 
   static std::string root_, scene_, plain_;
@@ -85,7 +85,7 @@ std::string ShardCli::root_, ShardCli::scene_, ShardCli::plain_;
 TEST_F(ShardCli, OneAndThreeShardsGiveThePlainBakesBytes) {
   for (int shards : {1, 3}) {
     const std::string work = root_ + "/work" + std::to_string(shards), out = root_ + "/s" + std::to_string(shards) + ".glim";
-    Run r = sh(bakeCommand(work, out, "--shards " + std::to_string(shards)));
+    Proc r = sh(bakeCommand(work, out, "--shards " + std::to_string(shards)));
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_TRUE(fileBytes(out) == plain_) << shards << " shard(s): the level differs from the plain bake\n" << r.out;
     EXPECT_NE(r.out.find("step "), std::string::npos) << r.out;
@@ -99,7 +99,7 @@ struct Step {
   std::string label;
 };
 Step nextStep(const std::string& work) {
-  Run r = sh(kBin + "/glimcook shard next " + quoted(work));
+  Proc r = sh(kBin + "/glimcook shard next " + shellQuote(work));
   Step s;
   std::istringstream in(r.out);
   std::string first;
@@ -113,15 +113,15 @@ Step nextStep(const std::string& work) {
 
 TEST_F(ShardCli, AShardKilledMidPassIsRerunAndTheBytesAreTheSame) {
   const std::string work = root_ + "/killed", out = root_ + "/killed.glim";
-  Run init = sh(kBin + "/glimcook shard init " + quoted(work) + " " + quoted(scene_) + " -o " + quoted(out) + " " +
+  Proc init = sh(kBin + "/glimcook shard init " + shellQuote(work) + " " + shellQuote(scene_) + " -o " + shellQuote(out) + " " +
                 kOptions + " --shards 3");
   ASSERT_EQ(init.code, 0) << init.out;
   bool killed = false;
   for (int guard = 0; guard < 100; ++guard) {
     const Step step = nextStep(work);
     if (step.ordinal < 0) break;
-    const std::string run = kBin + "/glimcook shard run " + quoted(work) + " --step " + std::to_string(step.ordinal);
-    const std::string merge = kBin + "/glimcook shard merge " + quoted(work) + " --step " + std::to_string(step.ordinal);
+    const std::string run = kBin + "/glimcook shard run " + shellQuote(work) + " --step " + std::to_string(step.ordinal);
+    const std::string merge = kBin + "/glimcook shard merge " + shellQuote(work) + " --step " + std::to_string(step.ordinal);
     for (int i = 0; i < step.width; ++i) {
       if (!killed && i == 1 && step.label == "pass 2 round 1") {
         // Shard 1, killed while it captures: started with its output on a pipe, SIGKILLed
@@ -149,15 +149,15 @@ TEST_F(ShardCli, AShardKilledMidPassIsRerunAndTheBytesAreTheSame) {
         close(pipefd[0]);
         EXPECT_TRUE(WIFSIGNALED(status)) << "the shard was still running when killed";
         // Nothing half-written is taken: the merge names the missing part and exits 2.
-        Run bad = sh(merge);
+        Proc bad = sh(merge);
         EXPECT_EQ(bad.code, 2) << bad.out;
         EXPECT_NE(bad.out.find(".part-1-of-3.gwk: missing"), std::string::npos) << bad.out;
         killed = true;
       }
-      Run r = sh(run + " --index " + std::to_string(i));
+      Proc r = sh(run + " --index " + std::to_string(i));
       ASSERT_EQ(r.code, 0) << step.label << " shard " << i << ":\n" << r.out;
     }
-    Run m = sh(merge);
+    Proc m = sh(merge);
     ASSERT_EQ(m.code, 0) << step.label << ":\n" << m.out;
   }
   EXPECT_TRUE(killed) << "no step 'pass 2 round 1'";
@@ -171,7 +171,7 @@ TEST_F(ShardCli, ADriverKilledMidBakeResumes) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     setpgid(0, 0);
-    execl("/bin/sh", "sh", "-c", (bakeCommand(work, out, "--shards 2") + " > " + quoted(log) + " 2>&1").c_str(),
+    execl("/bin/sh", "sh", "-c", (bakeCommand(work, out, "--shards 2") + " > " + shellQuote(log) + " 2>&1").c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -189,33 +189,33 @@ TEST_F(ShardCli, ADriverKilledMidBakeResumes) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_FALSE(fs::exists(out)) << "killed before packing";
-  Run resumed = sh(bakeCommand(work, out, "--shards 2 --resume"));
+  Proc resumed = sh(bakeCommand(work, out, "--shards 2 --resume"));
   ASSERT_EQ(resumed.code, 0) << resumed.out;
   EXPECT_EQ(resumed.out.find("resuming at step 0 "), std::string::npos) << resumed.out;
   EXPECT_TRUE(fileBytes(out) == plain_) << "the resumed bake differs from the plain bake";
   // --resume of another bake is refused.
-  Run other = sh(bakeCommand(work, out, "--shards 2 --resume --bounces 1"));
+  Proc other = sh(bakeCommand(work, out, "--shards 2 --resume --bounces 1"));
   EXPECT_EQ(other.code, 1) << other.out;
   EXPECT_NE(other.out.find("holds another bake"), std::string::npos) << other.out;
 }
 
 TEST_F(ShardCli, ARebakeRunsOnlyWhatChangedAndSaysSo) {
   const std::string work = root_ + "/rebake", out = root_ + "/rebake.glim";
-  Run first = sh(bakeCommand(work, out, "--shards 2"));
+  Proc first = sh(bakeCommand(work, out, "--shards 2"));
   ASSERT_EQ(first.code, 0) << first.out;
   ASSERT_TRUE(fileBytes(out) == plain_);
-  Run same = sh(bakeCommand(work, out, "--shards 2"));
+  Proc same = sh(bakeCommand(work, out, "--shards 2"));
   ASSERT_EQ(same.code, 0) << same.out;
   EXPECT_NE(same.out.find("re-bake: 0 of "), std::string::npos) << same.out;
   EXPECT_NE(same.out.find("; 0 capture rays traced"), std::string::npos) << same.out;
   EXPECT_TRUE(fileBytes(out) == plain_);
   // The sun moved: the passes it lights and the distance field run; the texels do not.
-  Run sun = sh(bakeCommand(work, out, "--shards 2 --sun 200,35"));
+  Proc sun = sh(bakeCommand(work, out, "--shards 2 --sun 200,35"));
   ASSERT_EQ(sun.code, 0) << sun.out;
   EXPECT_NE(sun.out.find("  texels: unchanged, taken"), std::string::npos) << sun.out;
   EXPECT_NE(sun.out.find("  pass 2: inputs changed, run"), std::string::npos) << sun.out;
   EXPECT_NE(sun.out.find("  distance field: inputs changed, run"), std::string::npos) << sun.out;
-  Run plainSun = sh(kBin + "/glimcook bake " + quoted(scene_) + " -o " + quoted(root_ + "/plain-sun.glim") + " " +
+  Proc plainSun = sh(kBin + "/glimcook bake " + shellQuote(scene_) + " -o " + shellQuote(root_ + "/plain-sun.glim") + " " +
                     kOptions + " --sun 200,35");
   ASSERT_EQ(plainSun.code, 0) << plainSun.out;
   EXPECT_TRUE(fileBytes(out) == fileBytes(root_ + "/plain-sun.glim"));
