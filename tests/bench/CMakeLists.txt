@@ -20,3 +20,9 @@ glim_add_executable(bench_unwrap bench_unwrap.cpp)
 target_link_libraries(bench_unwrap PRIVATE glim_unwrap glim_atlas glim_import)
 target_include_directories(bench_unwrap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unwrap)
 target_compile_definitions(bench_unwrap PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
+
+# The distributed bake: wall time of the 4x4 gazebo with 1, 2, 4 local shards, protocol overhead
+# and a projection to more nodes (docs/distributed.md). Runs build/bin/glimcook.
+glim_add_executable(bench_distribute bench_distribute.cpp)
+target_link_libraries(bench_distribute PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_distribute PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}" GLIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
