@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "cooker/distribute/content_hash.h"
 #include "cooker/distribute/work_file.h"
@@ -64,6 +65,24 @@ uint64_t callKey(uint64_t context, int round, const std::vector<cook::CapturePoi
   return h.digest();
 }
 
+// The running program's own bytes: results are reused only by the build that made them, so a
+// work directory kept across glimcook builds is recomputed rather than served a changed
+// computation's old results. Read once per process.
+uint64_t codeIdentity() {
+  static const uint64_t identity = [] {
+    Hasher h;
+    h.text("code");
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    std::vector<char> buf(1 << 20);
+    while (in) {
+      in.read(buf.data(), std::streamsize(buf.size()));
+      if (in.gcount() > 0) h.bytes(buf.data(), size_t(in.gcount()));
+    }
+    return h.digest();
+  }();
+  return identity;
+}
+
 }  // namespace
 
 const char* opKindName(WorkOp::Kind kind) {
@@ -117,7 +136,7 @@ StepSession::StepSession(std::string dir, const cook::Scene& scene, const cook::
   }
   hooks_.wrapCapture = [this](std::unique_ptr<cook::RadianceCapture> backend, const cook::AtlasLayout& atlas) {
     Hasher h;
-    h.text("group").pod(kOpsVersion).pod(geometry_);
+    h.text("group").pod(kOpsVersion).pod(codeIdentity()).pod(geometry_);
     h.pod(atlas.pageSize).pod(atlas.pageCount).pod(uint64_t(atlas.entries.size()));
     for (const cook::AtlasEntry& e : atlas.entries)
       h.pod(e.instance).pod(e.page).pod(e.x).pod(e.y).pod(e.width).pod(e.height).pod(e.scale).pod(e.offset).pod(e.texelsPerMeter);
