@@ -309,7 +309,9 @@ int runDistributedBake(const std::string& scenePath, const std::vector<std::stri
         return 2;
       }
     StepState next;
+    const double cpu0 = distribute::processCpuSeconds();
     StepRun merged = mergeStep(*job, step.op.ordinal, &next);
+    const double mergeCpu = distribute::processCpuSeconds() - cpu0;
     const auto t2 = std::chrono::steady_clock::now();
     if (merged.exitCode != 0) return merged.exitCode;
     shardSeconds += std::chrono::duration<double>(t1 - t0).count();
@@ -318,8 +320,14 @@ int runDistributedBake(const std::string& scenePath, const std::vector<std::stri
     for (const auto& rec : merged.ops)
       if (rec.op.ordinal == step.op.ordinal && rec.op.kind == WorkOp::Kind::Capture) raysThisBake += rec.rays;
     if (!merged.ops.empty()) all = merged.ops;
-    std::printf("step %s: shards %.2f s, merge %.2f s\n", describeStep(step).c_str(),
-                std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
+    double cpuMax = 0.0, cpuSum = 0.0;
+    for (const auto& e : exits) {
+      cpuMax = std::max(cpuMax, e.cpuSeconds);
+      cpuSum += e.cpuSeconds;
+    }
+    std::printf("step %s: shards %.2f s, merge %.2f s; cpu: shards max %.2f s, sum %.2f s, merge %.2f s\n",
+                describeStep(step).c_str(), std::chrono::duration<double>(t1 - t0).count(),
+                std::chrono::duration<double>(t2 - t1).count(), cpuMax, cpuSum, mergeCpu);
     std::fflush(stdout);
     state = next;
   }

@@ -1,6 +1,7 @@
 #include "cooker/distribute/local_workers.h"
 
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,12 +31,22 @@ std::vector<WorkerExit> runWorkers(const std::vector<std::vector<std::string>>& 
   for (size_t i = 0; i < commands.size(); ++i) {
     if (pids[i] < 0) continue;
     int status = 0;
-    while (waitpid(pids[i], &status, 0) < 0 && errno == EINTR) {
+    rusage usage{};
+    while (wait4(pids[i], &status, 0, &usage) < 0 && errno == EINTR) {
     }
+    out[i].cpuSeconds = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                        1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     if (WIFEXITED(status)) out[i].code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) out[i].signal = WTERMSIG(status);
   }
   return out;
+}
+
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 std::string selfExecutable() {

@@ -5,8 +5,10 @@
 // from them.
 //   build/bin/bench_distribute [--shards 1,2,4] [--nodes 16,64] [-- bake options]
 // (default bake options: --quality draft --texels-per-meter 24 --bounces 2)
+#include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,10 +30,18 @@ struct Proc {
   int code = -1;
   std::string out;
   double seconds = 0.0;
+  double cpu = 0.0;  // user + system of the command and everything it waited for
 };
+
+double childrenCpu() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 Proc sh(const std::string& command) {
   Proc r;
+  const double cpu0 = childrenCpu();
   const auto start = std::chrono::steady_clock::now();
   FILE* p = popen((command + " 2>/dev/null").c_str(), "r");
   if (!p) return r;
@@ -41,6 +51,7 @@ Proc sh(const std::string& command) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.cpu = childrenCpu() - cpu0;
   return r;
 }
 
@@ -85,7 +96,9 @@ bool writeGrid(const std::string& source, const std::string& dir) {
 
 struct StepTime {
   std::string label;
-  double shards = 0.0, merge = 0.0;
+  int width = 0;
+  double shards = 0.0, merge = 0.0;                 // wall
+  double cpuMax = 0.0, cpuSum = 0.0, cpuMerge = 0.0;  // user + system
 };
 
 // "step 4 2 pass 2 round 0: shards 1.23 s, merge 0.45 s"
@@ -102,8 +115,10 @@ std::vector<StepTime> parseSteps(const std::string& out) {
     long ordinal = 0;
     int width = 0;
     head >> ordinal >> width;
+    s.width = width;
     std::getline(head >> std::ws, s.label);
-    std::sscanf(line.c_str() + colon, ": shards %lf s, merge %lf s", &s.shards, &s.merge);
+    std::sscanf(line.c_str() + colon, ": shards %lf s, merge %lf s; cpu: shards max %lf s, sum %lf s, merge %lf s",
+                &s.shards, &s.merge, &s.cpuMax, &s.cpuSum, &s.cpuMerge);
     steps.push_back(s);
   }
   return steps;
@@ -147,9 +162,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string plainBytes = bytesOf(root + "/plain.glim");
-  std::printf("plain bake (no protocol): %.1f s\n\n", plain.seconds);
-  std::printf("| shards | wall (s) | vs plain | steps | shard processes (s) | merges (s) | merges + replays share | identical |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("plain bake (no protocol): wall %.1f s, cpu %.1f s\n\n", plain.seconds, plain.cpu);
+  std::printf("| shards | wall (s) | wall vs plain | cpu (s) | cpu vs plain | steps | shard cpu, critical path (s) | merges cpu (s) | protocol's share of the cpu | identical |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   std::map<int, std::vector<StepTime>> perShards;
   std::map<int, double> walls;
   for (int n : shardCounts) {
@@ -161,35 +176,43 @@ int main(int argc, char** argv) {
       return 2;
     }
     const auto steps = parseSteps(r.out);
-    double shards = 0.0, merges = 0.0;
-    for (const StepTime& s : steps) {
-      shards += s.shards;
-      merges += s.merge;
+    double critical = 0.0, merges = 0.0;
+    for (const StepTime& st : steps) {
+      critical += st.cpuMax;
+      merges += st.cpuMerge;
     }
     perShards[n] = steps;
     walls[n] = r.seconds;
-    // What the protocol adds to the plain bake's work, as a share of its wall time.
-    const double overhead = r.seconds > 0 ? std::max(0.0, r.seconds - plain.seconds / double(std::min(n, 2))) / r.seconds : 0.0;
-    std::printf("| %d | %.1f | %.2f× | %zu | %.1f | %.1f | %.0f %% | %s |\n", n, r.seconds, plain.seconds / r.seconds,
-                steps.size(), shards, merges, 100.0 * overhead, bytesOf(out) == plainBytes ? "yes" : "NO");
+    // What the protocol adds to the bake's work (start-ups, replays, merges, file I/O), as a
+    // share of the protocol bake's cpu.
+    const double overhead = r.cpu > 0 ? std::max(0.0, r.cpu - plain.cpu) / r.cpu : 0.0;
+    std::printf("| %d | %.1f | %.2f× | %.1f | %.2f× | %zu | %.1f | %.1f | %.0f %% | %s |\n", n, r.seconds,
+                r.seconds / plain.seconds, r.cpu, r.cpu / plain.cpu, steps.size(), critical, merges, 100.0 * overhead,
+                bytesOf(out) == plainBytes ? "yes" : "NO");
   }
-  // Projection: per step, the shard time with one shard = fixed (start-up, replay) + work; with
-  // two shards on two cores = fixed + work/2. Nodes of this machine's kind, one shard each.
-  if (perShards.count(1) && perShards.count(2) && perShards[1].size() == perShards[2].size()) {
+  // Projection from cpu times (steadier than wall times on a shared machine): per step, a
+  // shard's cpu = fixed (start-up, import, replay) + work / shards. The fit takes the 1-shard
+  // run and the run with the most shards; nodes like this one (2 cores, one shard each,
+  // perfect threading of the captures, the fixed part serial), merges on one of them.
+  const int most = shardCounts.empty() ? 1 : *std::max_element(shardCounts.begin(), shardCounts.end());
+  if (most > 1 && perShards.count(1) && perShards.count(most) && perShards[1].size() == perShards[most].size()) {
     double fixed = 0.0, work = 0.0, merges = 0.0;
     for (size_t i = 0; i < perShards[1].size(); ++i) {
-      const double t1 = perShards[1][i].shards, t2 = perShards[2][i].shards;
-      const double w = std::max(0.0, 2.0 * (t1 - t2));
+      const StepTime& a = perShards[1][i];
+      const StepTime& b = perShards[most][i];
+      const double one = a.cpuSum, mean = b.width > 0 ? b.cpuSum / double(b.width) : b.cpuSum;
+      const double k = double(std::max(1, b.width));
+      const double w = k > 1.0 ? std::max(0.0, (one - mean) / (1.0 - 1.0 / k)) : 0.0;
       work += w;
-      fixed += std::max(0.0, t1 - w);
-      merges += perShards[1][i].merge;
+      fixed += std::max(0.0, one - w);
+      merges += a.cpuMerge;
     }
-    std::printf("\nfrom 1 and 2 shards: per-step fixed cost (process start, replay) %.1f s in all, capture work %.1f s, "
-                "merges %.1f s\n\n| nodes | projected wall (s) | speed-up vs 1 shard |\n|---|---|---|\n",
-                fixed, work, merges);
+    std::printf("\nfit from 1 and %d shards (cpu): fixed per-process part %.1f s over all steps, divisible capture work "
+                "%.1f s, merges %.1f s\n\n| nodes (2 cores each) | projected wall (s) | vs the plain bake on one node |\n|---|---|---|\n",
+                most, fixed, work, merges);
     for (int n : nodes) {
-      const double t = fixed + work / double(n) + merges;
-      std::printf("| %d | %.1f | %.1f× |\n", n, t, walls[1] / t);
+      const double t = fixed + work / (2.0 * double(n)) + merges;
+      std::printf("| %d | %.1f | %.1f× |\n", n, t, plain.cpu / 2.0 / t);
     }
   }
   std::error_code ec;

@@ -116,3 +116,24 @@ steps=$(grep -c "^glim-bake: step" "$tmp/log/job.log")
 [ "$steps" -ge 3 ] || fail "the job ran $steps steps"
 cmp "$tmp/bake/local.glim" "$tmp/bake/slurm.glim" || fail "the Slurm bake differs from the local bake"
 echo "PASS: Slurm bake with 2 shards ($steps steps) is byte-identical to the local bake ($(stat -c %s "$tmp/bake/slurm.glim") bytes)"
+
+# The job-array form: an array per step, its merge afterok, each merge submitting the next step.
+(cd "$tmp" && bash "$src/scripts/slurm/array/submit.sh" 2 "$tmp/bake/sample/courtyard.gltf" "$tmp/bake/array.glim" \
+  "$tmp/bake/work-array" "${opts[@]}") || { show_logs; fail "scripts/slurm/array/submit.sh failed"; }
+next=""
+for _ in $(seq 1800); do
+  next=$("$bin/glimcook" shard next "$tmp/bake/work-array" 2>/dev/null)
+  [ "$next" = done ] && break
+  if [ -z "$(squeue -h -o %i 2>/dev/null)" ]; then
+    sleep 2  # the last merge may be writing the state
+    next=$("$bin/glimcook" shard next "$tmp/bake/work-array" 2>/dev/null)
+    [ "$next" = done ] && break
+    cat "$tmp"/slurm-*.out 2>/dev/null | tail -n 30 >&2
+    show_logs
+    fail "no job left in the queue and the array bake is not done (next step: $next)"
+  fi
+  sleep 1
+done
+[ "$next" = done ] || fail "the job-array bake did not finish (next step: $next)"
+cmp "$tmp/bake/local.glim" "$tmp/bake/array.glim" || fail "the job-array bake differs from the local bake"
+echo "PASS: Slurm job-array bake with 2 shards (afterok merges) is byte-identical to the local bake"
