@@ -108,7 +108,7 @@ std::vector<StepTime> parseSteps(const std::string& out) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind("step ", 0) != 0) continue;
-    const size_t colon = line.rfind(": shards ");
+    const size_t colon = line.find(": shards ");
     if (colon == std::string::npos) continue;
     StepTime s;
     std::istringstream head(line.substr(5, colon - 5));
