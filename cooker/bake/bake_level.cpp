@@ -1,5 +1,7 @@
 #include "cooker/bake/bake_level.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,18 +25,29 @@ namespace glim::cook {
 
 namespace {
 
+// CPU seconds of the process, all threads: on a shared machine, a stage's CPU time says what
+// it costs better than its wall time, which other jobs stretch.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 class StageTimer {
  public:
   explicit StageTimer(BakeReport& r) : report_(r) {}
   void done(const std::string& name) {
     auto now = std::chrono::steady_clock::now();
-    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count()});
+    const double cpu = processCpuSeconds();
+    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count(), cpu - lastCpu_});
     last_ = now;
+    lastCpu_ = cpu;
   }
 
  private:
   BakeReport& report_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double lastCpu_ = processCpuSeconds();
 };
 
 std::string fmt(double v) {
@@ -175,7 +188,9 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                                (plan.on(Effect::StaticShadow) || probes);
   std::unique_ptr<RadianceCapture> capture;
   if (lightmapped || probes) {
-    auto c = makeEmbreeCapture(scene);
+    EmbreeSceneOptions eo;
+    eo.instancing = options.instancing;
+    auto c = makeEmbreeCapture(scene, eo);
     if (!c) return makeError(name + ": " + c.message());
     capture = std::move(*c);
     timer.done("ray-tracing scene");

@@ -39,7 +39,8 @@ struct BakeWork {
 
 struct BakeStage {
   std::string name;
-  double seconds = 0.0;
+  double seconds = 0.0;     // wall
+  double cpuSeconds = 0.0;  // CPU time of the whole process (every thread) during the stage
 };
 
 struct BakeReport {

@@ -18,7 +18,9 @@ namespace glim::cook {
 
 namespace {
 
-// What a geometry id stands for, and its world-space triangles for hit normals.
+// What a geometry id stands for, and its triangles for hit normals: world space, or object
+// space for the primitives of a shared mesh's sub-scene (instance -1 there: the Embree
+// instance that was hit says which scene instance it is).
 struct GeometryInfo {
   SurfaceHit::Kind kind = SurfaceHit::Kind::Mesh;
   int instance = -1;
@@ -27,6 +29,23 @@ struct GeometryInfo {
   std::vector<float> positions;    // xyz per vertex (Embree reads it in place, padded)
   std::vector<uint32_t> indices;   // 3 per triangle
   std::vector<glm::vec3> normals;  // unit geometric normal per triangle (front: counter-clockwise)
+};
+
+// A mesh that several instances place, traced once in object space (EmbreeSceneOptions::instancing).
+struct SharedMesh {
+  RTCScene scene = nullptr;
+  std::vector<int> geometryOf;  // sub-scene geometry id -> geometries_ index
+};
+
+// One Embree instance of a shared mesh.
+struct InstanceInfo {
+  int instance = -1;                // Scene::instances index
+  const SharedMesh* mesh = nullptr;
+  // Object-space triangle normals to world space: the cofactor matrix det(M)·M⁻ᵀ of the
+  // transform's linear part. The normal of the transformed triangle, cross(Mb − Ma, Mc − Ma),
+  // is exactly cof(M)·cross(b − a, c − a), so a mirroring transform turns the front the way
+  // the world-space triangles of the flattened scene face.
+  glm::mat3 normalMatrix{1.0f};
 };
 
 uint64_t splitmix64(uint64_t x) {
@@ -53,6 +72,8 @@ class EmbreeCapture final : public RadianceCapture {
   EmbreeCapture() = default;
   ~EmbreeCapture() override {
     if (scene_) rtcReleaseScene(scene_);
+    for (const auto& m : sharedMeshes_)
+      if (m->scene) rtcReleaseScene(m->scene);
     if (device_) rtcReleaseDevice(device_);
   }
   EmbreeCapture(const EmbreeCapture&) = delete;
@@ -69,11 +90,31 @@ class EmbreeCapture final : public RadianceCapture {
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
+    // Meshes placed by several included instances (with invertible transforms: Embree traces
+    // an instance by taking the ray into object space) are shared; the rest are flattened.
+    auto included = [&](const Instance& inst) {
+      return !(inst.dynamic && !options.includeDynamic) && inst.mesh >= 0 && size_t(inst.mesh) < scene.meshes.size();
+    };
+    auto instanceable = [&](const Instance& inst) {
+      const float det = glm::determinant(glm::mat3(inst.transform));
+      return std::isfinite(det) && det != 0.0f && inst.transform[0][3] == 0.0f && inst.transform[1][3] == 0.0f &&
+             inst.transform[2][3] == 0.0f && inst.transform[3][3] == 1.0f;
+    };
+    std::vector<int> placements(scene.meshes.size(), 0);
+    if (options.instancing)
+      for (const Instance& inst : scene.instances)
+        if (included(inst) && instanceable(inst)) ++placements[size_t(inst.mesh)];
+    std::vector<const SharedMesh*> shared(scene.meshes.size(), nullptr);
     for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
       const Instance& inst = scene.instances[ii];
-      if (inst.dynamic && !options.includeDynamic) continue;
-      if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
+      if (!included(inst)) continue;
       const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+      if (placements[size_t(inst.mesh)] >= 2 && instanceable(inst)) {
+        const SharedMesh*& m = shared[size_t(inst.mesh)];
+        if (!m) m = addSharedMesh(mesh);
+        addInstance(*m, int(ii), inst.transform);
+        continue;
+      }
       for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const Primitive& prim = mesh.primitives[pi];
         if (prim.indices.empty()) continue;
@@ -87,7 +128,7 @@ class EmbreeCapture final : public RadianceCapture {
           g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
         }
         g.indices = prim.indices;
-        addTriangles(std::move(g));
+        addTriangles(scene_, std::move(g));
       }
     }
     if (options.includeShapeLights) {
@@ -104,7 +145,7 @@ class EmbreeCapture final : public RadianceCapture {
             g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
           }
           g.indices.assign(std::begin(kBoxTriangles), std::end(kBoxTriangles));
-          addTriangles(std::move(g));
+          addTriangles(scene_, std::move(g));
         }
       }
     }
@@ -189,7 +230,50 @@ class EmbreeCapture final : public RadianceCapture {
     for (auto& t : pool) t.join();
   }
 
-  void addTriangles(GeometryInfo g) {
+  // The sub-scene of a shared mesh: its primitives in object space, in primitive order.
+  const SharedMesh* addSharedMesh(const Mesh& mesh) {
+    auto m = std::make_unique<SharedMesh>();
+    m->scene = rtcNewScene(device_);
+    rtcSetSceneFlags(m->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m->scene, RTC_BUILD_QUALITY_HIGH);
+    for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+      const Primitive& prim = mesh.primitives[pi];
+      if (prim.indices.empty()) continue;
+      GeometryInfo g;
+      g.kind = SurfaceHit::Kind::Mesh;
+      g.primitive = int(pi);
+      g.positions.reserve(prim.positions.size() * 3 + 1);
+      for (const glm::vec3& p : prim.positions) g.positions.insert(g.positions.end(), {p.x, p.y, p.z});
+      g.indices = prim.indices;
+      const unsigned id = addTriangles(m->scene, std::move(g));
+      if (m->geometryOf.size() <= id) m->geometryOf.resize(id + 1, -1);
+      m->geometryOf[id] = int(geometries_.size() - 1);
+    }
+    rtcCommitScene(m->scene);
+    sharedMeshes_.push_back(std::move(m));
+    return sharedMeshes_.back().get();
+  }
+
+  void addInstance(const SharedMesh& mesh, int sceneInstance, const glm::mat4& transform) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(geom, mesh.scene);
+    rtcSetGeometryTimeStepCount(geom, 1);
+    rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &transform[0][0]);
+    rtcSetGeometryMask(geom, kOccluderMask);
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    InstanceInfo info;
+    info.instance = sceneInstance;
+    info.mesh = &mesh;
+    const glm::vec3 c0(transform[0]), c1(transform[1]), c2(transform[2]);
+    info.normalMatrix = glm::mat3(glm::cross(c1, c2), glm::cross(c2, c0), glm::cross(c0, c1));
+    if (instanceOf_.size() <= id) instanceOf_.resize(id + 1, -1);
+    instanceOf_[id] = int(instances_.size());
+    instances_.push_back(info);
+  }
+
+  unsigned addTriangles(RTCScene target, GeometryInfo g) {
     g.normals.resize(g.indices.size() / 3);
     for (size_t t = 0; t < g.normals.size(); ++t) {
       auto vtx = [&](uint32_t vi) { return glm::vec3(g.positions[vi * 3], g.positions[vi * 3 + 1], g.positions[vi * 3 + 2]); };
@@ -204,7 +288,7 @@ class EmbreeCapture final : public RadianceCapture {
                                3 * sizeof(float), (g.positions.size() - 1) / 3);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, g.indices.data(), 0,
                                3 * sizeof(uint32_t), g.indices.size() / 3);
-    attach(geom, std::move(g));
+    return attach(target, geom, std::move(g));
   }
 
   void addSphere(GeometryInfo g, const glm::vec3& centre, float radius) {
@@ -212,17 +296,21 @@ class EmbreeCapture final : public RadianceCapture {
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, g.positions.data(), 0,
                                4 * sizeof(float), 1);
-    attach(geom, std::move(g));
+    attach(scene_, geom, std::move(g));
   }
 
-  void attach(RTCGeometry geom, GeometryInfo g) {
+  // Attaches to `target` (the top-level scene or a shared mesh's sub-scene); returns the id there.
+  unsigned attach(RTCScene target, RTCGeometry geom, GeometryInfo g) {
     rtcSetGeometryMask(geom, g.kind == SurfaceHit::Kind::ShapeLight ? kEmitterMask : kOccluderMask);
     geometries_.push_back(std::make_unique<GeometryInfo>(std::move(g)));  // stable buffer addresses
     rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene_, geom);
+    unsigned id = rtcAttachGeometry(target, geom);
     rtcReleaseGeometry(geom);
-    if (ids_.size() <= id) ids_.resize(id + 1, -1);
-    ids_[id] = int(geometries_.size() - 1);
+    if (target == scene_) {
+      if (ids_.size() <= id) ids_.resize(id + 1, -1);
+      ids_[id] = int(geometries_.size() - 1);
+    }
+    return id;
   }
 
   // The rays of one point, in trace order: directions, the scalar weight of each (its SH
@@ -538,8 +626,8 @@ class EmbreeCapture final : public RadianceCapture {
         rtcIntersect16(valid, scene_, &context, &packet);
         for (size_t l = 0; l < count; ++l) {
           const glm::vec3 d = rays.dir(base + l);
-          const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.primID[l], packet.hit.u[l],
-                                             packet.hit.v[l], packet.ray.tfar[l], origin, d);
+          const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.instID[0][l], packet.hit.primID[l],
+                                             packet.hit.u[l], packet.hit.v[l], packet.ray.tfar[l], origin, d);
           if (hit.backFace) ++backCount;
           setRadiance(l, radiance(hit, d));
         }
@@ -672,10 +760,27 @@ class EmbreeCapture final : public RadianceCapture {
     out = acc.sum();
   }
 
-  SurfaceHit describeHit(unsigned geomID, unsigned primID, float u, float v, float tfar, const glm::vec3& origin,
-                         const glm::vec3& dir) const {
+  SurfaceHit describeHit(unsigned geomID, unsigned instID, unsigned primID, float u, float v, float tfar,
+                         const glm::vec3& origin, const glm::vec3& dir) const {
     SurfaceHit hit;
     if (geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    if (instID != RTC_INVALID_GEOMETRY_ID) {
+      // A shared mesh: geomID is the primitive's id in the sub-scene, instID the instance's.
+      const InstanceInfo& inst = instances_[size_t(instanceOf_[instID])];
+      const GeometryInfo& g = *geometries_[size_t(inst.mesh->geometryOf[geomID])];
+      hit.kind = SurfaceHit::Kind::Mesh;
+      hit.instance = inst.instance;
+      hit.primitive = g.primitive;
+      hit.triangle = primID;
+      hit.barycentric = {u, v};
+      hit.distance = tfar;
+      hit.position = origin + dir * tfar;
+      const glm::vec3 n = inst.normalMatrix * g.normals[primID];
+      const float len = glm::length(n);
+      hit.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f);
+      hit.backFace = glm::dot(hit.geometricNormal, dir) > 0.0f;
+      return hit;
+    }
     const GeometryInfo& g = *geometries_[size_t(ids_[geomID])];
     hit.kind = g.kind;
     hit.instance = g.instance;
@@ -697,7 +802,10 @@ class EmbreeCapture final : public RadianceCapture {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<std::unique_ptr<GeometryInfo>> geometries_;
-  std::vector<int> ids_;  // Embree geometry id -> geometries_ index
+  std::vector<int> ids_;  // top-level Embree geometry id -> geometries_ index (-1: an instance)
+  std::vector<std::unique_ptr<SharedMesh>> sharedMeshes_;
+  std::vector<InstanceInfo> instances_;
+  std::vector<int> instanceOf_;  // top-level Embree geometry id -> instances_ index (-1: not an instance)
 };
 
 }  // namespace

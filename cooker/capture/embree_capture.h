@@ -14,6 +14,10 @@ namespace glim::cook {
 struct EmbreeSceneOptions {
   bool includeDynamic = false;      // dynamic objects are normally invisible to the bake
   bool includeShapeLights = true;   // sphere/box static lights as emissive shapes
+  // A mesh placed by several included instances becomes one Embree sub-scene (object space)
+  // that each of them references through its transform (RTC_GEOMETRY_TYPE_INSTANCE): its
+  // triangles and BVH are stored once. Off: every instance's triangles in world space.
+  bool instancing = true;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:

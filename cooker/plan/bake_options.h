@@ -67,6 +67,10 @@ struct BakeOptions {
   uint32_t seed = 1;           // --seed: the captures' sample patterns (the output depends on it, not on threads)
   int shadowMapResolution = 0; // 0 = from quality
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
+  // --instancing on|off: a mesh placed by several static instances is traced as one Embree
+  // sub-scene under each instance's transform (docs/bake.md "Instancing"); off copies every
+  // instance's triangles into one world-space scene.
+  bool instancing = true;
   float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m
   // Lightmap or probes per instance (docs/bake.md "Lightmap or probes"); unset = 16 and 1.
   UnwrapMode unwrap = UnwrapMode::Auto;  // --unwrap auto|always|never

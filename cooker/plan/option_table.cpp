@@ -223,6 +223,18 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) -> std::string { return o.staticShadowRays ? "rays" : ""; },
                [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
+  t.push_back({"instancing", OptionType::Choice, "on|off", 0, 0, false, "on|off",
+               "Trace a mesh that several static instances place as one shared ray-tracing sub-scene under each "
+               "instance's transform, or (off) copy every instance's triangles into one world-space scene; the "
+               "results differ only at float rounding (docs/bake.md \"Instancing\"). Default: on.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "on") o.instancing = true;
+                 else if (v == "off") o.instancing = false;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.instancing ? "" : "off"; },
+               nullptr});
   t.push_back({"probe-spacing", OptionType::Number, "M", 0, 1000, true, "",
                "Metres between probes: of the default volume around probe-lit and dynamic content and, when "
                "given, of the volumes in extras.glim.probes too.",

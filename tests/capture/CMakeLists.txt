@@ -1,2 +1,4 @@
 glim_add_test(test_capture test_cube_sh.cpp test_embree_capture.cpp)
 target_link_libraries(test_capture PRIVATE glim_capture)
+glim_add_test(embree_instancing_test embree_instancing_test.cpp)
+target_link_libraries(embree_instancing_test PRIVATE glim_capture)
