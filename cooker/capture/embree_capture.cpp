@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "cooker/capture/cube_sh.h"
+#include "cooker/capture/spatial_order.h"
 
 namespace glim::cook {
 
@@ -166,9 +167,16 @@ class EmbreeCapture final : public RadianceCapture {
     std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
     std::vector<uint8_t> early(points.size(), 0);
 
+    // Traced along a Morton curve of the positions (spatial_order.h), the results stored by index.
+    std::vector<glm::vec3> positions(points.size());
+    for (size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+    const std::vector<uint32_t> order = mortonOrder(positions);
     parallelFor(
         points.size(), options.threads,
-        [&](size_t i) { capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i], early[i]); },
+        [&](size_t k) {
+          const size_t i = order[k];
+          capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i], early[i]);
+        },
         options.progress);
     for (size_t i = 0; i < points.size(); ++i) {
       result.stats.rays += rays[i];
