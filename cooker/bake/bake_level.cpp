@@ -267,6 +267,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     if (st.laterPassRays < 1.0) report.sampler += ", later passes " + fmt(float(st.laterPassRays)) + " of the rays";
     if (st.bounceExtrapolation) report.sampler += ", bounce tail";
     ro.bounces = st.bounces;
+    ro.keepPassIrradiance = !options.dumpDir.empty();  // only the dump reads it
     ro.threads = st.threads;
     ro.seed = st.seed;
     if (options.progress)

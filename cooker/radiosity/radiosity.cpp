@@ -548,13 +548,13 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     rep.refinedAtEdges = r.refinedAtEdges;
     rep.refinedByValue = r.refinedByValue;
     rep.earlyStops = r.earlyStops;
-    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount));
+    std::vector<std::vector<glm::vec3>> passE(options.keepPassIrradiance ? size_t(atlas.pageCount) : 0);
     for (auto& page : passE) assignPageBuffer(page, pageTexels, glm::vec3(0.0f));
     for (size_t i = 0; i < pts.points.size(); ++i) {
       accumulated[i] += r.sh[i];
       prevE[i] = glm::max(math::shIrradiance(r.sh[i], pts.normals[i]), glm::vec3(0.0f));
       if (i < pts.texelCount) {
-        passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
+        if (options.keepPassIrradiance) passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
         rep.energy += math::luma(prevE[i]);
       }
     }

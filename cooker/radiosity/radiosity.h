@@ -71,6 +71,9 @@ struct RadiosityOptions {
   int threads = 0;
   float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)
   int dilationPasses = 4;
+  // Keep every pass's irradiance (LightmapLighting::passIrradiance: a page-sized buffer per
+  // pass, 12 bytes a texel each, for --dump); off leaves it empty.
+  bool keepPassIrradiance = true;
   // Progress of the pass in flight: (pass, points done, points in all); may be empty.
   std::function<void(int, size_t, size_t)> progress;
 };
@@ -109,7 +112,8 @@ struct LightmapLighting {
   // [page][texel] 1 where the first pass captured the texel, 0 where it interpolated it (or the
   // texel is not valid); interpolation decides afresh in every pass.
   std::vector<std::vector<uint8_t>> captured;
-  // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and tests).
+  // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and
+  // tests); empty pages when RadiosityOptions::keepPassIrradiance is off.
   std::vector<std::vector<std::vector<glm::vec3>>> passIrradiance;
   std::vector<PassReport> passes;
   BounceTail tail;                 // bounceExtrapolation only
