@@ -60,7 +60,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   b.pointOfTexel.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
     const TexelPage& page = texels.pages[pg];
-    b.pointOfTexel[pg].assign(page.texels.size(), -1);
+    assignPageBuffer(b.pointOfTexel[pg], page.texels.size(), -1L);
     for (size_t i = 0; i < page.texels.size(); ++i) {
       const LightmapTexel& t = page.texels[i];
       if (!t.valid()) continue;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cooker/texels/page_buffer.h"
+
 namespace glim::cook {
 
 namespace {
@@ -77,13 +79,14 @@ TexelStats TexelSet::stats() const {
 TexelSet rasterizeTexels(const Scene& scene, const AtlasLayout& atlas) {
   TexelSet set;
   set.pages.resize(size_t(atlas.pageCount));
+  // Page-sized (64 bytes a texel): allocated on huge pages where the kernel offers them (page_buffer.h).
   for (TexelPage& p : set.pages) {
     p.size = atlas.pageSize;
-    p.texels.assign(size_t(atlas.pageSize) * size_t(atlas.pageSize), {});
+    assignPageBuffer(p.texels, size_t(atlas.pageSize) * size_t(atlas.pageSize), LightmapTexel{});
   }
   // Squared UV distance of each conservative texel's nearest point; covered = -1.
   std::vector<std::vector<double>> best(set.pages.size());
-  for (size_t i = 0; i < best.size(); ++i) best[i].assign(set.pages[i].texels.size(), 1e300);
+  for (size_t i = 0; i < best.size(); ++i) assignPageBuffer(best[i], set.pages[i].texels.size(), 1e300);
 
   for (const AtlasEntry& e : atlas.entries) {
     const Instance& inst = scene.instances[size_t(e.instance)];
