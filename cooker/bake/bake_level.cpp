@@ -1,5 +1,7 @@
 #include "cooker/bake/bake_level.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,13 +27,23 @@ namespace glim::cook {
 
 namespace {
 
+// CPU seconds of the process, all threads: on a shared machine, a stage's CPU time says what
+// it costs better than its wall time, which other jobs stretch.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 class StageTimer {
  public:
   explicit StageTimer(BakeReport& r) : report_(r) {}
   void done(const std::string& name) {
     auto now = std::chrono::steady_clock::now();
-    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count()});
+    const double cpu = processCpuSeconds();
+    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count(), cpu - lastCpu_});
     last_ = now;
+    lastCpu_ = cpu;
   }
   // Ends the current stage as `name`, added to an earlier stage of that name if there is one.
   void doneAgain(const std::string& name) {
@@ -48,6 +60,7 @@ class StageTimer {
  private:
   BakeReport& report_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double lastCpu_ = processCpuSeconds();
 };
 
 std::string fmt(double v) {
@@ -216,7 +229,9 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                                (plan.on(Effect::StaticShadow) || probes);
   std::unique_ptr<RadianceCapture> capture;
   if (lightmapped || probes) {
-    auto c = makeEmbreeCapture(scene);
+    EmbreeSceneOptions eo;
+    eo.instancing = options.instancing;
+    auto c = makeEmbreeCapture(scene, eo);
     if (!c) return makeError(name + ": " + c.message());
     capture = hooks.wrapCapture ? hooks.wrapCapture(std::move(*c), atlas) : std::move(*c);
     timer.done("ray-tracing scene");
@@ -302,6 +317,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     if (st.laterPassRays < 1.0) report.sampler += ", later passes " + fmt(float(st.laterPassRays)) + " of the rays";
     if (st.bounceExtrapolation) report.sampler += ", bounce tail";
     ro.bounces = st.bounces;
+    ro.keepPassIrradiance = !options.dumpDir.empty();  // only the dump reads it
     ro.threads = st.threads;
     ro.seed = st.seed;
     if (options.progress)

@@ -46,7 +46,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   b.pointOfTexel.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
     const TexelPage& page = texels.pages[pg];
-    b.pointOfTexel[pg].assign(page.texels.size(), -1);
+    assignPageBuffer(b.pointOfTexel[pg], page.texels.size(), -1L);
     for (size_t i = 0; i < page.texels.size(); ++i) {
       const LightmapTexel& t = page.texels[i];
       if (!t.valid()) continue;
@@ -599,13 +599,13 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     rep.refinedAtEdges = r.refinedAtEdges;
     rep.refinedByValue = r.refinedByValue;
     rep.earlyStops = r.earlyStops;
-    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount));
+    std::vector<std::vector<glm::vec3>> passE(options.keepPassIrradiance ? size_t(atlas.pageCount) : 0);
     for (auto& page : passE) assignPageBuffer(page, pageTexels, glm::vec3(0.0f));
     for (size_t i = 0; i < pts.points.size(); ++i) {
       accumulated[i] += r.sh[i];
       prevE[i] = glm::max(math::shIrradiance(r.sh[i], pts.normals[i]), glm::vec3(0.0f));
       if (i < pts.texelCount) {
-        passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
+        if (options.keepPassIrradiance) passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
         rep.energy += math::luma(prevE[i]);
       }
     }

@@ -1,4 +1,4 @@
-glim_add_test(test_distribute_protocol protocol_test.cpp)
+glim_add_test(test_distribute_protocol protocol_test.cpp LABELS bake)
 target_link_libraries(test_distribute_protocol PRIVATE glim_distribute glim_bake glim_pack)
 
 # The sample level through glimcook: --shards 1 and 3 against the plain bake, a shard killed

@@ -10,7 +10,7 @@
 #include <iterator>
 #include <map>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/distribute/work_dir.h"
 #include "cooker/distribute/work_file.h"

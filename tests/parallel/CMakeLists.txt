@@ -1,2 +1,2 @@
-glim_add_test(parallel_for_test parallel_for_test.cpp)
-target_link_libraries(parallel_for_test PRIVATE glim_parallel)
+glim_add_test(test_parallel parallel_for_test.cpp)
+target_link_libraries(test_parallel PRIVATE glim_parallel)

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/atlas/atlas.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/pack/encode_level.h"
