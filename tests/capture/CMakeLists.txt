@@ -1,4 +1,4 @@
 glim_add_test(test_capture cube_sh_test.cpp embree_capture_test.cpp)
 target_link_libraries(test_capture PRIVATE glim_capture)
-glim_add_test(embree_instancing_test embree_instancing_test.cpp)
-target_link_libraries(embree_instancing_test PRIVATE glim_capture)
+glim_add_test(test_capture_instancing embree_instancing_test.cpp)
+target_link_libraries(test_capture_instancing PRIVATE glim_capture)

@@ -1,4 +1,4 @@
 glim_add_test(test_radiosity radiosity_test.cpp LABELS bake)
 target_link_libraries(test_radiosity PRIVATE glim_radiosity)
-glim_add_test(instancing_test instancing_test.cpp)
-target_link_libraries(instancing_test PRIVATE glim_radiosity)
+glim_add_test(test_radiosity_instancing instancing_test.cpp LABELS bake)
+target_link_libraries(test_radiosity_instancing PRIVATE glim_radiosity)

@@ -9,7 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/radiosity/radiosity.h"
 #include "runtime/math/color.h"
