@@ -13,11 +13,11 @@
 #include <filesystem>
 #include <map>
 #include <string>
-#include <thread>
 
 #include "cooker/cli/commands.h"
 #include "cooker/distribute/local_workers.h"
 #include "cooker/distribute/work_dir.h"
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/pack/write_level_file.h"
 #include "cooker/plan/option_table.h"
 
@@ -272,7 +272,7 @@ int runDistributedBake(const std::string& scenePath, const std::vector<std::stri
     return 2;
   }
   int exitCode = 0;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = unsigned(cook::resolveThreads(0));  // split between the step's worker processes
   auto job = loadJob(dir, options.threads, exitCode);
   if (!job) return exitCode;
   const std::string self = distribute::selfExecutable();
