@@ -91,7 +91,8 @@ class EmbreeCapture final : public RadianceCapture {
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
     // Meshes placed by several included instances (with invertible transforms: Embree traces
-    // an instance by taking the ray into object space) are shared; the rest are flattened.
+    // an instance by taking the ray into object space), large enough, are shared; the rest are
+    // flattened.
     auto included = [&](const Instance& inst) {
       return !(inst.dynamic && !options.includeDynamic) && inst.mesh >= 0 && size_t(inst.mesh) < scene.meshes.size();
     };
@@ -100,16 +101,23 @@ class EmbreeCapture final : public RadianceCapture {
       return std::isfinite(det) && det != 0.0f && inst.transform[0][3] == 0.0f && inst.transform[1][3] == 0.0f &&
              inst.transform[2][3] == 0.0f && inst.transform[3][3] == 1.0f;
     };
-    std::vector<int> placements(scene.meshes.size(), 0);
+    std::vector<size_t> placements(scene.meshes.size(), 0);
     if (options.instancing)
       for (const Instance& inst : scene.instances)
         if (included(inst) && instanceable(inst)) ++placements[size_t(inst.mesh)];
+    std::vector<bool> share(scene.meshes.size(), false);
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+      size_t triangles = 0;
+      for (const Primitive& p : scene.meshes[m].primitives) triangles += p.triangleCount();
+      share[m] = placements[m] >= 2 && triangles > 0 &&
+                 (triangles >= options.instancingMinTriangles || triangles * placements[m] >= options.instancingMinCopies);
+    }
     std::vector<const SharedMesh*> shared(scene.meshes.size(), nullptr);
     for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
       const Instance& inst = scene.instances[ii];
       if (!included(inst)) continue;
       const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
-      if (placements[size_t(inst.mesh)] >= 2 && instanceable(inst)) {
+      if (share[size_t(inst.mesh)] && instanceable(inst)) {
         const SharedMesh*& m = shared[size_t(inst.mesh)];
         if (!m) m = addSharedMesh(mesh);
         addInstance(*m, int(ii), inst.transform);

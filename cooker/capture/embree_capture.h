@@ -16,8 +16,14 @@ struct EmbreeSceneOptions {
   bool includeShapeLights = true;   // sphere/box static lights as emissive shapes
   // A mesh placed by several included instances becomes one Embree sub-scene (object space)
   // that each of them references through its transform (RTC_GEOMETRY_TYPE_INSTANCE): its
-  // triangles and BVH are stored once. Off: every instance's triangles in world space.
+  // triangles and BVH are stored once (docs/bake.md "Scaling"). Only meshes of at least
+  // instancingMinTriangles triangles, or whose copies would add up to instancingMinCopies
+  // triangles: a small mesh costs more in the two-level traversal than its copies cost in
+  // memory (the courtyard's 12-triangle boxes: 1.3× the time per ray). Off: every instance's
+  // triangles in world space.
   bool instancing = true;
+  size_t instancingMinTriangles = 256;
+  size_t instancingMinCopies = size_t(1) << 20;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:

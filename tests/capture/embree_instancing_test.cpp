@@ -80,9 +80,11 @@ struct Hit {
 };
 
 // Every ray's hit in trace order (one thread: the radiance function is called in order).
-std::vector<Hit> traceAll(const Scene& s, bool instancing, const std::vector<CapturePoint>& points) {
+std::vector<Hit> traceAll(const Scene& s, bool instancing, const std::vector<CapturePoint>& points,
+                          size_t minTriangles = 0) {
   EmbreeSceneOptions eo;
   eo.instancing = instancing;
+  eo.instancingMinTriangles = minTriangles;  // 0: the prop (12 triangles) is instanced too
   auto capture = makeEmbreeCapture(s, eo);
   EXPECT_TRUE(capture.ok()) << capture.message();
   std::vector<Hit> hits;
@@ -158,6 +160,7 @@ TEST(EmbreeInstancing, EveryRayHitsWhatItHitsInTheFlattenedScene) {
 TEST(EmbreeInstancing, ShadowRaysAreBlockedAsInTheFlattenedScene) {
   const Scene s = propScene();
   EmbreeSceneOptions on, off;
+  on.instancingMinTriangles = 0;
   off.instancing = false;
   auto a = makeEmbreeCapture(s, on), b = makeEmbreeCapture(s, off);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -177,18 +180,30 @@ TEST(EmbreeInstancing, ShadowRaysAreBlockedAsInTheFlattenedScene) {
   EXPECT_GT(std::count(x.begin(), x.end(), uint8_t(0)), 400);
 }
 
-TEST(EmbreeInstancing, AMeshUsedOnceStaysInWorldSpaceBitForBit) {
-  // Only the prop repeats; with one placement of it nothing is instanced, so the capture is the
-  // flattened one bit for bit (the path every scene without repeated meshes takes).
-  Scene s = propScene();
-  s.instances.resize(2);
-  const std::vector<CapturePoint> pts = probePoints(s);
-  const std::vector<Hit> inst = traceAll(s, true, pts), flat = traceAll(s, false, pts);
-  ASSERT_EQ(inst.size(), flat.size());
-  for (size_t r = 0; r < inst.size(); ++r) {
-    ASSERT_EQ(inst[r].h.distance, flat[r].h.distance) << "ray " << r;
-    ASSERT_EQ(inst[r].h.geometricNormal, flat[r].h.geometricNormal) << "ray " << r;
+TEST(EmbreeInstancing, AMeshUsedOnceOrSmallStaysInWorldSpaceBitForBit) {
+  // Only the prop repeats. Placed once, or placed four times but below the default size for
+  // instancing (12 triangles < EmbreeSceneOptions::instancingMinTriangles), it is not instanced,
+  // and the capture is the flattened one bit for bit (the path of every scene without large
+  // repeated meshes).
+  const Scene four = propScene();
+  Scene once = four;
+  once.instances.resize(2);
+  for (const Scene* s : std::initializer_list<const Scene*>{&once, &four}) {
+    const std::vector<CapturePoint> pts = probePoints(*s);
+    const std::vector<Hit> inst = traceAll(*s, true, pts, EmbreeSceneOptions{}.instancingMinTriangles);
+    const std::vector<Hit> flat = traceAll(*s, false, pts);
+    ASSERT_EQ(inst.size(), flat.size());
+    for (size_t r = 0; r < inst.size(); ++r) {
+      ASSERT_EQ(inst[r].h.distance, flat[r].h.distance) << "ray " << r;
+      ASSERT_EQ(inst[r].h.geometricNormal, flat[r].h.geometricNormal) << "ray " << r;
+    }
   }
+  // Instanced, the turned prop's hits are not bit for bit the flattened ones (float rounding).
+  const std::vector<CapturePoint> pts = probePoints(four);
+  const std::vector<Hit> inst = traceAll(four, true, pts), flat = traceAll(four, false, pts);
+  size_t differ = 0;
+  for (size_t r = 0; r < inst.size(); ++r) differ += inst[r].h.distance != flat[r].h.distance;
+  EXPECT_GT(differ, 0u);
 }
 
 }  // namespace

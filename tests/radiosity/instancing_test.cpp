@@ -38,6 +38,7 @@ Baked bake(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro, boo
   b.texels = rasterizeTexels(s, *atlas);
   EmbreeSceneOptions eo;
   eo.instancing = instancing;
+  eo.instancingMinTriangles = 0;  // these meshes are small: instance them all the same
   auto capture = makeEmbreeCapture(s, eo);
   EXPECT_TRUE(capture.ok()) << capture.message();
   invalidateBackFacingTexels(b.texels, **capture, {});
