@@ -69,3 +69,8 @@ if(GLIM_BENCHMARKS)
     glim_label_test(${b}_runs bench)
   endforeach()
 endif()
+
+# Bake cost against scene size: the gazebo on an N x N grid, instanced and flattened (docs/performance.md "Scaling").
+glim_add_executable(bench_scale bench_scale.cpp)
+target_link_libraries(bench_scale PRIVATE glim_bake glim_plan glim_import)
+target_compile_definitions(bench_scale PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")

@@ -1,0 +1,283 @@
+// Bake cost against scene size: lightmapper.h's gazebo (../shared/assets/gazebo) placed on an
+// N × N grid in memory (one glTF mesh, N² instances, a gap between neighbours so that none
+// overlaps), baked by bakeLevel (what `glimcook bake` runs) at the given quality and density.
+// Prints one row per N and mode: valid texels, rays, time per stage, rays/s, time per valid
+// texel, peak memory and memory per texel, and each row's time per texel against N = 1's.
+//
+// build/bin/bench_scale [--n 1,2,4,8] [--quality draft|default|high] [--texels-per-meter 64]
+//                       [--threads 2] [--pitch M] [--modes instanced,flat] [--verbose]
+//
+// modes: "instanced" bakes with --instancing on (the repeated mesh is one Embree sub-scene
+// referenced by every instance); "flat" with --instancing off (every instance's triangles copied
+// into one world-space scene, the bake before instancing).
+//
+// --verbose prints each bake's passes (rays, captured and interpolated texels) on stderr.
+//
+// Times are CPU seconds of the whole process (all threads) divided by the thread count: on a
+// shared machine they estimate the wall time of an idle one; the wall column shows the load.
+//
+// Every row runs in a child process of its own (this program again, with --child), so that its
+// peak resident set (VmHWM) is that bake's alone. The memory columns: the child's peak, and the
+// bake's share of it (peak − the resident set just before bakeLevel, with the scene built)
+// divided by the valid texels.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "cooker/bake/bake_level.h"
+#include "cooker/import/import.h"
+#include "cooker/plan/lightmap_policy.h"
+
+namespace {
+
+using namespace glim::cook;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// A "Vm...:" line of /proc/self/status, in KiB (0 where there is none).
+long statusKiB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(key);
+  while (std::getline(in, line))
+    if (line.compare(0, n, key) == 0) return std::atol(line.c_str() + n);
+  return 0;
+}
+
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+int usage(const char* why) {
+  std::fprintf(stderr,
+               "bench_scale: %s\nusage: bench_scale [--n 1,2,4,8] [--quality draft|default|high] "
+               "[--texels-per-meter T] [--threads T] [--pitch M] [--modes instanced,flat] [--verbose]\n",
+               why);
+  return 1;
+}
+
+struct Config {
+  BakeQuality quality = BakeQuality::Draft;
+  float texelsPerMeter = 64.0f;
+  int threads = 2;
+  float pitch = 0.0f;  // metres between instance origins; 0 = 1.5 × the gazebo's footprint
+};
+
+// One bake of the N × N grid; prints "row KEY=VALUE ..." on stdout.
+int runChild(const Config& cfg, int n, bool instancing, bool verbose) {
+  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+  auto imported = importScene(path);
+  if (!imported) {
+    std::fprintf(stderr, "bench_scale: %s\n", imported.message().c_str());
+    return 2;
+  }
+  Scene scene = std::move(*imported);
+  if (scene.instances.size() != 1) {
+    std::fprintf(stderr, "bench_scale: %s: expected one node with the gazebo mesh, found %zu\n", path.c_str(),
+                 scene.instances.size());
+    return 2;
+  }
+  // The footprint of the model in the ground plane (x, z), to space the grid.
+  Bounds b;
+  const Instance model = scene.instances.front();
+  for (const Primitive& p : scene.meshes[size_t(model.mesh)].primitives)
+    for (const glm::vec3& v : p.positions) b.extend(glm::vec3(model.transform * glm::vec4(v, 1.0f)));
+  const float footprint = std::max(b.max.x - b.min.x, b.max.z - b.min.z);
+  const float pitch = cfg.pitch > 0.0f ? cfg.pitch : 1.5f * footprint;
+  scene.instances.clear();
+  for (int z = 0; z < n; ++z)
+    for (int x = 0; x < n; ++x) {
+      Instance inst = model;
+      inst.name = model.name + "_" + std::to_string(x) + "_" + std::to_string(z);
+      const glm::vec3 offset(float(x) * pitch - 0.5f * float(n - 1) * pitch, 0.0f,
+                             float(z) * pitch - 0.5f * float(n - 1) * pitch);
+      inst.transform = glm::translate(glm::mat4(1.0f), offset) * model.transform;
+      scene.instances.push_back(inst);
+    }
+  size_t triangles = 0;
+  for (const Instance& inst : scene.instances)
+    for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives) triangles += p.triangleCount();
+
+  BakeOptions options;
+  options.quality = cfg.quality;
+  options.texelsPerMeter = cfg.texelsPerMeter;
+  options.threads = cfg.threads;
+  options.instancing = instancing;
+  auto prepared = prepareLightmaps(scene, options);
+  if (!prepared) {
+    std::fprintf(stderr, "bench_scale: %s\n", prepared.message().c_str());
+    return 2;
+  }
+  const long rssBefore = statusKiB("VmRSS:");
+  const double cpuBefore = cpuSeconds();
+  BakeReport report;
+  auto level = bakeLevel(scene, options, report);
+  if (!level) {
+    std::fprintf(stderr, "bench_scale: %s\n", level.message().c_str());
+    return 2;
+  }
+  const double cpu = cpuSeconds() - cpuBefore;
+  const long hwm = statusKiB("VmHWM:");
+  std::map<std::string, double> wall, cpuOf;
+  for (const BakeStage& s : report.stages) {
+    wall[s.name] += s.seconds;
+    cpuOf[s.name] += s.cpuSeconds;
+  }
+  const uint64_t lightmapRays = report.work.emissiveRays + report.work.bounceRays;
+  if (verbose)
+    for (const PassReport& p : report.passes)
+      std::fprintf(stderr, "  N=%d pass %d: %llu rays, %zu captured (%zu at edges, %zu by value), %zu interpolated, %.3g %% of the energy\n",
+                   n, p.pass, (unsigned long long)p.rays, p.captured, p.refinedAtEdges, p.refinedByValue, p.interpolated,
+                   100.0 * p.relativeGain);
+  std::printf("row n=%d instancing=%d instances=%zu triangles=%zu pitch=%.4f valid=%zu pages=%d pagesize=%d "
+              "rays=%llu probe_rays=%llu passes=%zu scene_s=%.4f texels_s=%.4f radiosity_s=%.4f total_s=%.4f "
+              "scene_cpu=%.4f texels_cpu=%.4f radiosity_cpu=%.4f cpu_s=%.4f rss_before_kib=%ld hwm_kib=%ld\n",
+              n, instancing ? 1 : 0, scene.instances.size(), triangles, double(pitch), report.validTexels, report.pages,
+              report.pageSize, (unsigned long long)lightmapRays, (unsigned long long)report.work.probeRays,
+              report.passes.size(), wall["ray-tracing scene"], wall["texels"], wall["radiosity"], report.seconds,
+              cpuOf["ray-tracing scene"], cpuOf["texels"], cpuOf["radiosity"], cpu, rssBefore, hwm);
+  return 0;
+}
+
+struct Row {
+  std::map<std::string, double> v;
+  double operator[](const char* k) const {
+    auto it = v.find(k);
+    return it == v.end() ? 0.0 : it->second;
+  }
+};
+
+bool parseRow(const std::string& line, Row& row) {
+  if (line.compare(0, 4, "row ") != 0) return false;
+  std::stringstream ss(line.substr(4));
+  for (std::string kv; ss >> kv;) {
+    const size_t eq = kv.find('=');
+    if (eq != std::string::npos) row.v[kv.substr(0, eq)] = std::atof(kv.c_str() + eq + 1);
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Config cfg;
+  std::vector<int> sizes = {1, 2, 4, 8};
+  std::vector<std::string> modes = {"instanced", "flat"};
+  int childN = 0;
+  bool verbose = false;
+  std::string childMode, qualityName = "draft";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--verbose") {
+      verbose = true;
+      continue;
+    }
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (!v) return usage(("missing value after " + a).c_str());
+    ++i;
+    if (a == "--n") {
+      sizes.clear();
+      for (const std::string& s : split(v)) sizes.push_back(std::max(1, std::atoi(s.c_str())));
+    } else if (a == "--quality") {
+      qualityName = v;
+      if (qualityName == "draft") cfg.quality = BakeQuality::Draft;
+      else if (qualityName == "default") cfg.quality = BakeQuality::Default;
+      else if (qualityName == "high") cfg.quality = BakeQuality::High;
+      else return usage("--quality must be draft, default or high");
+    } else if (a == "--texels-per-meter") {
+      cfg.texelsPerMeter = float(std::atof(v));
+    } else if (a == "--threads") {
+      cfg.threads = std::max(1, std::atoi(v));
+    } else if (a == "--pitch") {
+      cfg.pitch = float(std::atof(v));
+    } else if (a == "--modes") {
+      modes = split(v);
+      for (const std::string& m : modes)
+        if (m != "instanced" && m != "flat") return usage("--modes takes instanced and/or flat");
+    } else if (a == "--child") {
+      childN = std::max(1, std::atoi(v));
+    } else if (a == "--child-mode") {
+      childMode = v;
+    } else {
+      return usage(("unknown option " + a).c_str());
+    }
+  }
+  if (!(cfg.texelsPerMeter > 0.0f)) return usage("--texels-per-meter must be positive");
+  if (childN > 0) return runChild(cfg, childN, childMode != "flat", verbose);
+
+  if (!std::filesystem::exists(GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf")) {
+    std::printf("bench_scale: skipped, %s is absent (../shared not checked out)\n",
+                GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf");
+    return 0;
+  }
+  std::printf("bench_scale: gazebo on an N x N grid, %s, %.0f texels/m, %d threads, one child process per row\n",
+              qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads);
+  // The machine is shared: CPU seconds (all threads) / threads estimate the wall time on an idle
+  // one, so the per-texel and per-ray figures are CPU ones; the wall column shows the load.
+  std::printf("| N | mode | instances | triangles | valid texels | rays | rays per texel | passes | texels s | "
+              "radiosity s | total s | total wall s | Mrays/s | µs per valid texel | ÷ first N | ns per ray | "
+              "peak RSS MB | bake bytes per texel |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  std::map<std::string, double> perTexelAtOne;  // mode -> µs per texel at the smallest N
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  for (int n : sizes) {
+    for (const std::string& mode : modes) {
+      char cmd[1024];
+      std::snprintf(cmd, sizeof cmd, "'%s' --child %d --child-mode %s --quality %s --texels-per-meter %g --threads %d --pitch %g%s",
+                    self.c_str(), n, mode.c_str(), qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads,
+                    double(cfg.pitch), verbose ? " --verbose" : "");
+      FILE* pipe = popen(cmd, "r");
+      if (!pipe) {
+        std::fprintf(stderr, "bench_scale: cannot run %s\n", cmd);
+        return 2;
+      }
+      Row row;
+      bool found = false;
+      char buf[4096];
+      while (std::fgets(buf, sizeof buf, pipe))
+        if (parseRow(buf, row)) found = true;
+      const int status = pclose(pipe);
+      if (!found || status != 0) {
+        std::fprintf(stderr, "bench_scale: the child for N=%d (%s) failed (status %d)\n", n, mode.c_str(), status);
+        return 2;
+      }
+      const double t = double(cfg.threads);
+      const double valid = row["valid"], rays = row["rays"];
+      const double texelsS = row["texels_cpu"] / t, radiosityS = row["radiosity_cpu"] / t, totalS = row["cpu_s"] / t;
+      const double perTexel = valid > 0 ? 1e6 * totalS / valid : 0.0;
+      if (!perTexelAtOne.count(mode)) perTexelAtOne[mode] = perTexel;
+      const double bakeBytes = 1024.0 * (row["hwm_kib"] - row["rss_before_kib"]);
+      std::printf("| %d | %s | %.0f | %.0f | %.0f | %.1f M | %.0f | %.0f | %.2f | %.2f | %.2f | %.1f | %.2f | %.1f | %.2f | "
+                  "%.0f | %.0f | %.0f |\n",
+                  n, mode.c_str(), row["instances"], row["triangles"], valid, rays * 1e-6, valid > 0 ? rays / valid : 0.0,
+                  row["passes"], texelsS, radiosityS, totalS, row["total_s"], radiosityS > 0 ? rays / radiosityS * 1e-6 : 0.0,
+                  perTexel, perTexelAtOne[mode] > 0 ? perTexel / perTexelAtOne[mode] : 0.0,
+                  rays > 0 ? 1e9 * row["radiosity_cpu"] / rays : 0.0, row["hwm_kib"] / 1024.0,
+                  valid > 0 ? bakeBytes / valid : 0.0);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
