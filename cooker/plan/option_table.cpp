@@ -230,9 +230,10 @@ std::vector<BakeOptionSpec> makeTable() {
                [](const O& o) -> std::string { return o.staticShadowRays ? "rays" : ""; },
                [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
   t.push_back({"instancing", OptionType::Choice, "on|off", 0, 0, false, "on|off",
-               "Trace a mesh that several static instances place as one shared ray-tracing sub-scene under each "
-               "instance's transform, or (off) copy every instance's triangles into one world-space scene; the "
-               "results differ only at float rounding (docs/bake.md \"Instancing\"). Default: on.",
+               "Trace a mesh that several static instances place (one of 256 triangles or more) as one shared "
+               "ray-tracing sub-scene under each instance's transform, or (off) copy every instance's triangles "
+               "into one world-space scene; the results differ by float rounding (docs/bake.md \"Scaling\"). "
+               "Default: on.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
                  if (v == "on") o.instancing = true;
                  else if (v == "off") o.instancing = false;
