@@ -594,7 +594,12 @@ class EmbreeCapture final : public RadianceCapture {
     constexpr size_t kPacket = 16;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    // A point's rays leave one origin in neighbouring directions: coherent, but for occlusion
+    // rays through instances. There Embree 3.13's coherent packet traversal can fail to return
+    // once every ray of the packet is blocked (the courtyard's instanced boxes: minutes on one
+    // packet; tests/samples/courtyard_capture_test.cpp), so those packets go incoherent.
+    context.flags = options.occlusionOnly && !instances_.empty() ? RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT
+                                                                 : RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacket];
     const SurfaceHit miss;
     RayGroup g;

@@ -180,6 +180,57 @@ TEST(EmbreeInstancing, ShadowRaysAreBlockedAsInTheFlattenedScene) {
   EXPECT_GT(std::count(x.begin(), x.end(), uint8_t(0)), 400);
 }
 
+TEST(EmbreeInstancing, OcclusionOnlyCaptureSeesTheFlattenedSky) {
+  // The occlusion-only capture (a sky pass, the plan's closure estimate) traces packets of
+  // occlusion rays, incoherent ones through instances (tests/samples/courtyard_capture_test.cpp
+  // has the scene where coherent ones never returned): the same sky as the flattened scene,
+  // bit for bit whatever the thread count.
+  const Scene s = propScene();
+  const std::vector<CapturePoint> pts = probePoints(s);
+  RadianceFn sky = [](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
+  };
+  std::vector<CaptureResult> results;
+  for (bool instancing : {true, false}) {
+    EmbreeSceneOptions eo;
+    eo.instancing = instancing;
+    eo.instancingMinTriangles = 0;
+    auto capture = makeEmbreeCapture(s, eo);
+    ASSERT_TRUE(capture.ok()) << capture.message();
+    for (int threads : {1, 2}) {
+      CaptureOptions co;
+      co.cubeResolution = 12;
+      co.jitter = false;
+      co.threads = threads;
+      co.occlusionOnly = true;
+      results.push_back((*capture)->capture(pts, sky, co));
+    }
+  }
+  ASSERT_EQ(results.size(), 4u);
+  // The ground alone: what the props take away from each point's sky.
+  Scene ground = s;
+  ground.instances.resize(1);
+  auto bare = makeEmbreeCapture(ground);
+  ASSERT_TRUE(bare.ok()) << bare.message();
+  CaptureOptions co;
+  co.cubeResolution = 12;
+  co.jitter = false;
+  co.occlusionOnly = true;
+  const CaptureResult open = (*bare)->capture(pts, sky, co);
+  size_t shaded = 0;
+  for (size_t k = 0; k < pts.size(); ++k) {
+    // Same rays, same blockers: the sums agree but for the instanced rays' float rounding
+    // deciding a grazing ray now and then (a ray carries about 1/(6·12²) of the sphere).
+    for (size_t c = 0; c < 4; ++c) {
+      EXPECT_NEAR(results[0].sh[k].c[c].g, results[2].sh[k].c[c].g, 0.05f) << "point " << k;
+      EXPECT_EQ(results[0].sh[k].c[c].g, results[1].sh[k].c[c].g) << "threads, point " << k;
+      EXPECT_EQ(results[2].sh[k].c[c].g, results[3].sh[k].c[c].g) << "threads, point " << k;
+    }
+    shaded += results[0].sh[k].c[0].g < open.sh[k].c[0].g - 0.01f;
+  }
+  EXPECT_GT(shaded, pts.size() / 4) << "the props block part of the sky of many points";
+}
+
 TEST(EmbreeInstancing, AMeshUsedOnceOrSmallStaysInWorldSpaceBitForBit) {
   // Only the prop repeats. Placed once, or placed four times but below the default size for
   // instancing (12 triangles < EmbreeSceneOptions::instancingMinTriangles), it is not instanced,

@@ -15,6 +15,6 @@ target_link_libraries(test_samples_courtyard PRIVATE glim_make_sample glim_tinyg
 add_dependencies(test_samples_courtyard glim-make-sample)
 
 # Importing both files needs the importer (and the cooker's skin curvature).
-glim_add_test(test_samples_import generated_sample.cpp import_test.cpp LABELS bake)
-target_link_libraries(test_samples_import PRIVATE glim_make_sample glim_import glim_skin glim_tinygltf glim_glm)
+glim_add_test(test_samples_import generated_sample.cpp import_test.cpp courtyard_capture_test.cpp LABELS bake)
+target_link_libraries(test_samples_import PRIVATE glim_make_sample glim_import glim_skin glim_capture glim_tinygltf glim_glm)
 add_dependencies(test_samples_import glim-make-sample)
