@@ -20,6 +20,11 @@ tmp=$(mktemp -d /tmp/glim-slurm.XXXXXX)
 chmod 755 "$tmp"
 pids=()
 cleanup() {
+  # Jobs first, so that no slurmstepd outlives its slurmd: cancel what is left, wait for the queue to drain.
+  if [ -n "${SLURM_CONF:-}" ]; then
+    scancel --full --quiet --user=root 2>/dev/null
+    for _ in $(seq 100); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.2; done
+  fi
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
   for pid in "${pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -135,5 +140,7 @@ for _ in $(seq 1800); do
   sleep 1
 done
 [ "$next" = done ] || fail "the job-array bake did not finish (next step: $next)"
+# The last merge job is still ending (it submits nothing more): let it leave the queue.
+for _ in $(seq 300); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.2; done
 cmp "$tmp/bake/local.glim" "$tmp/bake/array.glim" || fail "the job-array bake differs from the local bake"
 echo "PASS: Slurm job-array bake with 2 shards (afterok merges) is byte-identical to the local bake"
