@@ -57,6 +57,8 @@ pids+=("$(cat "$tmp/run/munged.pid")")
 host=$(hostname -s)
 cpus=$(nproc)
 mem=$(awk '/MemTotal/ {print int($2 / 1024 / 2)}' /proc/meminfo)
+# Timeouts are generous: on a loaded machine srun's RPCs to slurmctld can take longer than the
+# 10 s default ("Unable to confirm allocation ... Socket timed out").
 # Ports: a free pair above 20000, so that a system Slurm (if any) is left alone.
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])' 2>/dev/null || echo 26817)
 cat >"$tmp/slurm.conf" <<CONF
@@ -84,8 +86,9 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
 ReturnToService=2
-SlurmctldTimeout=30
-SlurmdTimeout=30
+SlurmctldTimeout=120
+SlurmdTimeout=120
+MessageTimeout=60
 NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=glim Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES
 CONF
