@@ -20,6 +20,11 @@ tmp=$(mktemp -d /tmp/glim-slurm.XXXXXX)
 chmod 755 "$tmp"
 pids=()
 cleanup() {
+  # Jobs first, so that no slurmstepd outlives its slurmd: cancel what is left, wait for the queue to drain.
+  if [ -n "${SLURM_CONF:-}" ]; then
+    scancel --full --quiet --user=root 2>/dev/null
+    for _ in $(seq 100); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.2; done
+  fi
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
   for pid in "${pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
@@ -52,6 +57,8 @@ pids+=("$(cat "$tmp/run/munged.pid")")
 host=$(hostname -s)
 cpus=$(nproc)
 mem=$(awk '/MemTotal/ {print int($2 / 1024 / 2)}' /proc/meminfo)
+# Timeouts are generous: on a loaded machine srun's RPCs to slurmctld can take longer than the
+# 10 s default ("Unable to confirm allocation ... Socket timed out").
 # Ports: a free pair above 20000, so that a system Slurm (if any) is left alone.
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])' 2>/dev/null || echo 26817)
 cat >"$tmp/slurm.conf" <<CONF
@@ -79,8 +86,9 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
 ReturnToService=2
-SlurmctldTimeout=30
-SlurmdTimeout=30
+SlurmctldTimeout=120
+SlurmdTimeout=120
+MessageTimeout=60
 NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=glim Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES
 CONF
@@ -135,5 +143,7 @@ for _ in $(seq 1800); do
   sleep 1
 done
 [ "$next" = done ] || fail "the job-array bake did not finish (next step: $next)"
+# The last merge job is still ending (it submits nothing more): let it leave the queue.
+for _ in $(seq 300); do [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break; sleep 0.2; done
 cmp "$tmp/bake/local.glim" "$tmp/bake/array.glim" || fail "the job-array bake differs from the local bake"
 echo "PASS: Slurm job-array bake with 2 shards (afterok merges) is byte-identical to the local bake"
