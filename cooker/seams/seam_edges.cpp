@@ -34,6 +34,12 @@ std::vector<std::vector<uint32_t>> weldPositions(const Mesh& mesh, double tol, s
     weld[p].resize(prim.positions.size());
     for (size_t v = 0; v < prim.positions.size(); ++v) {
       const glm::dvec3 x(prim.positions[v]);
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z) ||
+          std::fabs(x.x / cell) > 1e15 || std::fabs(x.y / cell) > 1e15 || std::fabs(x.z / cell) > 1e15) {
+        weld[p][v] = uint32_t(points.size());  // welded to nothing: no edge of it is a seam
+        points.push_back(x);
+        continue;
+      }
       const CellKey key{int64_t(std::floor(x.x / cell)), int64_t(std::floor(x.y / cell)), int64_t(std::floor(x.z / cell))};
       uint32_t best = UINT32_MAX;
       for (int dz = -1; dz <= 1; ++dz)
@@ -99,10 +105,16 @@ MeshSeams findMeshSeams(const Mesh& mesh, const SeamEdgeOptions& options) {
   MeshSeams out;
   if (!mesh.hasLightmapUV()) return out;
   Bounds box;
-  for (const Primitive& p : mesh.primitives)
-    for (const glm::vec3& x : p.positions) box.extend(x);
+  for (const Primitive& p : mesh.primitives) {
+    if (p.uv1.size() != p.positions.size()) return out;  // not a usable lightmap UV set
+    for (uint32_t i : p.indices)
+      if (i >= p.positions.size()) return out;
+    for (const glm::vec3& x : p.positions)
+      if (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)) box.extend(x);
+  }
   if (box.empty) return out;
-  const double diagonal = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  double diagonal = glm::length(glm::dvec3(box.max) - glm::dvec3(box.min));
+  if (!std::isfinite(diagonal)) diagonal = 0.0;
   std::vector<glm::dvec3> points;
   const auto weld = weldPositions(mesh, options.weldTolerance * diagonal, points);
 

@@ -157,6 +157,21 @@ TEST(SeamEdges, HardEdgesAreCreasesNotSeams) {
   EXPECT_EQ(round.creases, 0u);
 }
 
+TEST(SeamEdges, BrokenMeshesHaveNoSeamsAndDoNotCrash) {
+  Mesh m = cylinderMesh(8, 2, 0.5f, 1.0f, true);
+  m.primitives[0].positions[3] = glm::vec3(std::nanf(""), 0.0f, 0.0f);
+  EXPECT_EQ(findMeshSeams(m).edges.size(), 2u) << "the seam stays; the broken vertex welds to nothing";
+  m.primitives[0].positions[4] = glm::vec3(1e30f, 0.0f, 0.0f);
+  findMeshSeams(m);  // a far-out vertex makes the tolerance meaningless, but nothing overflows
+  Mesh fewerUv = cylinderMesh(8, 2, 0.5f, 1.0f, true);
+  fewerUv.primitives[0].uv1.pop_back();
+  EXPECT_TRUE(findMeshSeams(fewerUv).edges.empty());
+  Mesh badIndex = cylinderMesh(8, 2, 0.5f, 1.0f, true);
+  badIndex.primitives[0].indices[0] = 100000;
+  EXPECT_TRUE(findMeshSeams(badIndex).edges.empty());
+  EXPECT_TRUE(findMeshSeams(cylinderMesh(8, 2, 0.5f, 1.0f, false)).edges.empty()) << "no TEXCOORD_1";
+}
+
 TEST(SeamSamples, BilinearFootprintIsTheGpuFilter) {
   // Half-way between the centres of texels (3, 5) and (4, 5), a quarter down to row 6.
   const TexelFootprint f = bilinearFootprint({4.0, 5.75}, 16);
