@@ -55,12 +55,6 @@ std::string instanceName(const Scene& scene, int i) {
   return "instance " + std::to_string(i) + (n.empty() ? "" : " (" + n + ")");
 }
 
-int nextPowerOfTwo(int v) {
-  int p = 1;
-  while (p < v) p <<= 1;
-  return p;
-}
-
 // Packs all rectangles into as few pages of `size` as needed; placement per rectangle.
 struct Placement {
   int page = 0;
@@ -113,6 +107,14 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
   const int minSide = std::clamp(options.minRectSize, 1, maxInner);
 
   std::vector<Chart> charts;
+  std::vector<int> rectOf;  // per chart: its rectangle (instances of a shared layout share one)
+  struct Shared {
+    int group;
+    double ratio;
+    int rect, width, height;
+  };
+  std::vector<Shared> shared;
+  int rects = 0;
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& inst = scene.instances[i];
     if (!inst.lightmapped || inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
@@ -121,38 +123,71 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
       layout.warnings.push_back(instanceName(scene, int(i)) + ": lightmap UVs or surface have no area; lit by probes instead");
       continue;
     }
-    double k = options.texelsPerMeter * std::sqrt(c.worldArea / c.uvArea);  // texels per UV unit
+    const float density = inst.texelsPerMeter ? *inst.texelsPerMeter : options.texelsPerMeter;
+    double k = density * std::sqrt(c.worldArea / c.uvArea);  // texels per UV unit
     glm::dvec2 extent = (c.uvMax - c.uvMin) * k;
     const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+    double ratio = 0.0;  // generated UVs: this instance's density over the layout's
     if (mesh.lightmapGrid && mesh.lightmapGrid->texelsPerUnit > 0.0f && c.objectArea > 0.0) {
       // Generated UVs: the layout's [0, 1]² scaled by this instance's density against the
       // layout's, exactly width × height texels where they agree (docs/bake.md "Unwrap").
       const LightmapGrid& g = *mesh.lightmapGrid;
-      const double r = options.texelsPerMeter * std::sqrt(c.worldArea / c.objectArea) / double(g.texelsPerUnit);
+      const double r = density * std::sqrt(c.worldArea / c.objectArea) / double(g.texelsPerUnit);
       c.uvMin = glm::dvec2(0.0);
       c.uvMax = glm::dvec2(1.0);
       extent = glm::dvec2(g.width, g.height) * r;
-      if (std::fabs(r - 1.0) < 1e-4) extent = glm::dvec2(g.width, g.height);
+      ratio = r;
+      if (std::fabs(r - 1.0) < 1e-4) {
+        extent = glm::dvec2(g.width, g.height);
+        ratio = 1.0;
+      }
     }
     double shrink = 1.0;
     if (std::max(extent.x, extent.y) > maxInner) {
       shrink = maxInner / std::max(extent.x, extent.y);
       layout.warnings.push_back(instanceName(scene, int(i)) + ": too large for a " +
                                 std::to_string(options.maxPageSize) + " page at " +
-                                std::to_string(options.texelsPerMeter) + " texels/m; density reduced to " +
-                                std::to_string(options.texelsPerMeter * shrink));
+                                std::to_string(density) + " texels/m; density reduced to " +
+                                std::to_string(density * shrink));
     }
     c.width = std::clamp(int(std::ceil(extent.x * shrink - 1e-9)), minSide, maxInner);
     c.height = std::clamp(int(std::ceil(extent.y * shrink - 1e-9)), minSide, maxInner);
-    c.density = float(options.texelsPerMeter * shrink);
+    c.density = float(density * shrink);
+    // A layout several meshes share (one lightmapped instance each) is one rectangle for
+    // every member scaled by the same ratio (all of them, unless a node sets its own density).
+    int rect = -1;
+    if (ratio > 0.0 && mesh.lightmapGrid->group >= 0) {
+      const int group = mesh.lightmapGrid->group;
+      const double r = ratio * shrink;
+      for (const Shared& sh : shared)
+        if (sh.group == group && std::fabs(sh.ratio - r) < 1e-4 * r) {
+          rect = sh.rect;
+          c.width = sh.width;
+          c.height = sh.height;
+        }
+      if (rect < 0) {
+        rect = rects++;
+        shared.push_back({group, r, rect, c.width, c.height});
+      }
+    } else {
+      rect = rects++;
+    }
+    rectOf.push_back(rect);
     charts.push_back(c);
   }
+  if (charts.empty()) return layout;
 
-  std::vector<PackedRect> outer;
+  std::vector<PackedRect> outer(static_cast<size_t>(rects));
+  std::vector<int> firstChart(static_cast<size_t>(rects), -1);
   long long totalArea = 0;
-  for (const Chart& c : charts) {
-    outer.push_back({0, 0, c.width + 2 * pad, c.height + 2 * pad});
-    totalArea += static_cast<long long>(outer.back().width) * outer.back().height;
+  int longest = 0;
+  for (size_t k = 0; k < charts.size(); ++k) {
+    const int r = rectOf[k];
+    if (firstChart[size_t(r)] >= 0) continue;
+    firstChart[size_t(r)] = int(k);
+    outer[size_t(r)] = {0, 0, charts[k].width + 2 * pad, charts[k].height + 2 * pad};
+    totalArea += static_cast<long long>(outer[size_t(r)].width) * outer[size_t(r)].height;
+    longest = std::max({longest, outer[size_t(r)].width, outer[size_t(r)].height});
   }
   // Tallest first, then widest, then instance order: a deterministic MaxRects order.
   std::vector<size_t> order(outer.size());
@@ -162,15 +197,52 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
     return outer[a].width > outer[b].width;
   });
 
-  if (charts.empty()) return layout;
-
-  // The smallest power-of-two page that holds everything; else as many full-size pages as needed.
-  int size = std::min(options.maxPageSize, std::max(16, nextPowerOfTwo(int(std::ceil(std::sqrt(double(totalArea)))))));
+  // One page sized to the content: the smallest side (a multiple of 4, at least 16) that
+  // holds every rectangle, found among sizes 3 % apart from the area's square root; else as
+  // many full-size pages as needed.
   std::vector<Placement> placed;
-  int pages = -1;
-  for (; size < options.maxPageSize; size *= 2) {
-    placed = packPages(outer, order, size, 1, pages);
-    if (pages == 1) break;
+  int pages = -1, size = options.maxPageSize;
+  {
+    auto roundUp = [&](double v) { return std::min(options.maxPageSize, std::max(16, 4 * int(std::ceil(v / 4.0 - 1e-9)))); };
+    const double lower = std::max(std::sqrt(double(totalArea)), double(longest));
+    std::vector<int> sizes;
+    for (double v = lower;; v *= 1.03) {
+      const int s = roundUp(v);
+      if (sizes.empty() || s != sizes.back()) sizes.push_back(s);
+      if (s >= options.maxPageSize) break;
+    }
+    auto fits = [&](size_t k, std::vector<Placement>& out) {
+      int used = -1;
+      out = packPages(outer, order, sizes[k], 1, used);
+      return used == 1;
+    };
+    // Doubling steps to the first size that fits, then bisection below it.
+    std::vector<Placement> trial;
+    size_t lo = 0, hi = sizes.size();  // sizes[hi] fits (hi == size() : none known)
+    for (size_t step = 1, k = 0; k < sizes.size(); k = std::min(sizes.size() - 1, k + step), step *= 2) {
+      if (fits(k, trial)) {
+        hi = k;
+        placed = std::move(trial);
+        break;
+      }
+      lo = k + 1;
+      if (k == sizes.size() - 1) break;
+    }
+    if (hi < sizes.size()) {
+      while (lo < hi) {
+        const size_t mid = (lo + hi) / 2;
+        if (fits(mid, trial)) {
+          hi = mid;
+          placed = std::move(trial);
+        } else {
+          lo = mid + 1;
+        }
+      }
+      size = sizes[hi];
+      pages = 1;
+      // The placement of sizes[hi] itself (bisection may have left a larger one's).
+      if (!fits(hi, placed)) return makeError("atlas: internal error: a page of " + std::to_string(size) + " stopped fitting");
+    }
   }
   if (pages != 1) {
     size = options.maxPageSize;
@@ -183,11 +255,12 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
   long long inner = 0;
   for (size_t k = 0; k < charts.size(); ++k) {
     const Chart& c = charts[k];
+    const Placement& pl = placed[size_t(rectOf[k])];
     AtlasEntry e;
     e.instance = c.instance;
-    e.page = placed[k].page;
-    e.x = placed[k].rect.x + pad;
-    e.y = placed[k].rect.y + pad;
+    e.page = pl.page;
+    e.x = pl.rect.x + pad;
+    e.y = pl.rect.y + pad;
     e.width = c.width;
     e.height = c.height;
     e.texelsPerMeter = c.density;
@@ -197,7 +270,7 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
     e.offset = glm::vec2(glm::dvec2(e.x, e.y) / double(size) - c.uvMin * scale);
     layout.entryOfInstance[size_t(c.instance)] = int(layout.entries.size());
     layout.entries.push_back(e);
-    inner += static_cast<long long>(e.width) * e.height;
+    if (firstChart[size_t(rectOf[k])] == int(k)) inner += static_cast<long long>(e.width) * e.height;
   }
   layout.occupancy = double(inner) / (double(pages) * double(size) * double(size));
   return layout;

@@ -326,6 +326,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     po.threads = st.threads;
     po.seed = st.seed;
     po.placement.defaultSpacing = st.probeSpacing;
+    po.placement.probeBudget = size_t(st.probeBudget);
     po.placement.spacingOverride = options.probeSpacing;
     po.placement.everythingProbeLit = options.effect(Effect::Lightmap) == EffectMode::Off;
     po.placement.wholeSceneVolume = plan[Effect::Probes].forced;
@@ -339,6 +340,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     for (const std::string& w : pb->warnings) report.warnings.push_back(name + ": " + w);
     report.probes = pb->probes;
     report.invalidProbes = pb->invalidProbes;
+    report.movedProbes = pb->movedProbes;
     report.rays += pb->rays;
     report.work.probes = pb->probes;
     report.work.probeRays = pb->rays;

@@ -52,7 +52,7 @@ struct BakeReport {
   double seconds = 0.0;
   float maxLuma = 0.0f;
   size_t clippedL0 = 0, clippedL1 = 0;
-  size_t probes = 0, invalidProbes = 0;
+  size_t probes = 0, invalidProbes = 0, movedProbes = 0;
   size_t shadowEdgeTexels = 0;
   std::vector<PassReport> passes;
   std::vector<BakeStage> stages;

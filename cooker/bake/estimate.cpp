@@ -69,6 +69,7 @@ Result<BakeEstimate> estimateBake(const Scene& scene, const BakePlan& plan, form
   if (plan.on(Effect::Probes)) {
     ProbePlacementOptions po;
     po.defaultSpacing = st.probeSpacing;
+    po.probeBudget = size_t(st.probeBudget);
     po.spacingOverride = plan.settings.probeSpacingForced ? st.probeSpacing : 0.0f;
     po.wholeSceneVolume = plan[Effect::Probes].forced;
     auto placed = placeProbeGrids(scene, po);

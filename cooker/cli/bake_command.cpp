@@ -81,7 +81,8 @@ void printReport(const std::string& outPath, const format::Level& level, const c
   std::printf("  static shadow: %s, %zu texels near an edge\n",
               (level.meta.bakedEffects & format::kBakedStaticShadow) ? "distance field baked" : "not baked",
               report.shadowEdgeTexels);
-  std::printf("  probes: %zu (%zu invalid) in %zu grid(s)\n", report.probes, report.invalidProbes, level.probeGrids.size());
+  std::printf("  probes: %zu (%zu invalid, %zu pushed out of geometry) in %zu grid(s)\n", report.probes,
+              report.invalidProbes, report.movedProbes, level.probeGrids.size());
   std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
               report.clippedL1);
   for (const auto& n : report.notes) std::printf("  note: %s\n", n.c_str());

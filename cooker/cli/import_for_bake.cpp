@@ -30,11 +30,13 @@ std::optional<cook::Scene> importForBake(const char* command, const std::string&
     return std::nullopt;
   }
   for (const auto& w : prepared->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  if (printUnwrap)
+  if (printUnwrap) {
+    std::printf("lightmap %s\n", cook::describeDensity(prepared->density).c_str());
     for (const auto& u : prepared->unwrapped)
       std::printf("unwrap: mesh %d '%s' (%s): %d charts, %d×%d texels, L2 stretch %.3f, %.2f s\n", u.mesh,
                   scene->meshes[size_t(u.mesh)].name.c_str(), u.why.c_str(), u.stats.charts, u.stats.width,
                   u.stats.height, u.stats.l2Stretch, u.stats.seconds);
+  }
   exitCode = 0;
   return std::move(*scene);
 }

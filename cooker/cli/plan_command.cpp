@@ -85,6 +85,7 @@ int runPlan(int argc, char** argv) {
   }
   std::printf("%s: plan (quality %s, target %s)\n", scenePath.c_str(), cook::qualityName(plan->settings.quality),
               format::targetName(options.pack.target));
+  if (scene->lightmapDensity) std::printf("  lightmap %s\n", cook::describeDensity(*scene->lightmapDensity).c_str());
   for (const std::string& l : plan->lines()) std::printf("  %s\n", l.c_str());
   std::printf("instances:\n");
   for (const cook::InstancePlan& ip : plan->instances)

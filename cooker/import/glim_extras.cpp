@@ -175,7 +175,13 @@ Result<NodeExtras> readNodeExtras(const tinygltf::Value& extras, const std::stri
   if (!g) return g.error();
   if (!g.value()) return out;
   const auto& glim = *g.value();
-  warnUnknownKeys(glim, {"dynamic", "light", "lightmap"}, pointer, ctx);
+  warnUnknownKeys(glim, {"dynamic", "light", "lightmap", "texelsPerMeter"}, pointer, ctx);
+  if (member(glim, "texelsPerMeter")) {
+    auto t = readPositive(glim, "texelsPerMeter", pointer);
+    if (!t) return t.error();
+    if (!(t.value() <= 1e4)) return makeError(pointer + "/texelsPerMeter: must be at most 10000");
+    out.texelsPerMeter = float(t.value());
+  }
   if (const auto* d = member(glim, "dynamic")) {
     if (!d->IsBool()) return makeError(pointer + "/dynamic: not true or false");
     out.dynamic = d->Get<bool>();

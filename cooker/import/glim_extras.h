@@ -16,6 +16,7 @@ Status readSceneExtras(const tinygltf::Value& extras, const std::string& pointer
 struct NodeExtras {
   bool dynamic = false;
   std::optional<bool> lightmap;
+  std::optional<float> texelsPerMeter;  // this node's (and its descendants') lightmap density
   std::optional<ShapeLight> light;  // transform and node left for the caller
 };
 Result<NodeExtras> readNodeExtras(const tinygltf::Value& extras, const std::string& pointer, const ImportContext& ctx);

@@ -43,9 +43,12 @@ struct Primitive {
 // The texel layout of generated lightmap UVs (cooker/unwrap): uv1 = layout texel /
 // (width, height). At texelsPerUnit (texels per object-space unit) an instance's atlas
 // rectangle is exactly width × height, so chart texels and padding stay whole texels.
+// group >= 0: the layout is shared by every mesh of that group (each with one lightmapped
+// instance), whose charts were packed together; the atlas gives them one rectangle.
 struct LightmapGrid {
   int width = 0, height = 0;
   float texelsPerUnit = 0.0f;
+  int group = -1;
 };
 
 // One glTF mesh, stored once however many nodes use it.
@@ -117,6 +120,9 @@ struct Instance {
   glm::mat4 transform{1.0f};  // object -> world
   bool dynamic = false;  // extras.glim.dynamic
   std::optional<bool> lightmap;  // extras.glim.lightmap on the node (wins over the mesh's)
+  // extras.glim.texelsPerMeter on the node or its nearest ancestor that has one: this
+  // instance's lightmap density, whatever density the bake chooses for the rest.
+  std::optional<float> texelsPerMeter;
   // Static and every primitive has TEXCOORD_1: baked into the lightmap.
   // Static without it: lit like a dynamic object, by the probes.
   // prepareLightmaps (cooker/plan/lightmap_policy.h) re-decides it by the lightmap
@@ -190,6 +196,18 @@ struct ImportStats {
   size_t dracoPrimitives = 0;
 };
 
+// The lightmap density prepareLightmaps (cooker/plan/lightmap_policy.h) decided, where it
+// came from, and what the atlas makes of it (docs/bake.md "Density and probes").
+struct LightmapDensity {
+  float texelsPerMeter = 0.0f;
+  std::string source;         // "--texels-per-meter", "extras.glim.texelsPerMeter", "--lightmap-budget", ...
+  double budget = 0.0;        // the valid texels aimed for; 0 when a density was given
+  size_t texels = 0;          // valid texels of the atlas (before the back-face test)
+  int pages = 0, pageSize = 0;
+  double occupancy = 0.0;     // texels / page texels
+  int steps = 0;              // densities tried by the search
+};
+
 struct Scene {
   std::string sourcePath;
   std::vector<Mesh> meshes;
@@ -200,6 +218,7 @@ struct Scene {
   std::vector<ShapeLight> shapeLights;
   Sky sky;
   std::optional<float> texelsPerMeter;   // extras.glim.texelsPerMeter
+  std::optional<LightmapDensity> lightmapDensity;  // set by prepareLightmaps
   std::vector<ProbeVolume> probeVolumes; // extras.glim.probes (object or array)
   std::vector<Camera> cameras;           // named cameras only
   std::vector<std::string> warnings;

@@ -109,6 +109,7 @@ struct Pending {
   int node;
   glm::mat4 parent;
   bool dynamic;  // a dynamic node moves its children with it
+  std::optional<float> texelsPerMeter;  // the nearest ancestor's extras.glim.texelsPerMeter
 };
 
 }  // namespace
@@ -136,7 +137,7 @@ Status importSceneGraph(const ImportContext& ctx) {
 
   std::vector<bool> visited(model.nodes.size(), false);
   std::vector<Pending> stack;
-  for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::mat4(1.0f), false});
+  for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::mat4(1.0f), false, std::nullopt});
   while (!stack.empty()) {
     const Pending cur = stack.back();
     stack.pop_back();
@@ -151,6 +152,7 @@ Status importSceneGraph(const ImportContext& ctx) {
     auto extras = readNodeExtras(extrasFromJson(n.extras_json_string), "/nodes/" + std::to_string(cur.node) + "/extras/glim", ctx);
     if (!extras) return ctx.prefixed(extras.error());
     const bool dynamic = cur.dynamic || extras->dynamic;
+    const std::optional<float> density = extras->texelsPerMeter ? extras->texelsPerMeter : cur.texelsPerMeter;
 
     if (n.mesh >= 0) {
       if (size_t(n.mesh) >= ctx.scene->meshes.size()) return ctx.error(el, "mesh " + std::to_string(n.mesh) + " does not exist");
@@ -165,6 +167,7 @@ Status importSceneGraph(const ImportContext& ctx) {
         inst.transform = world;
         inst.dynamic = dynamic;
         inst.lightmap = extras->lightmap;
+        inst.texelsPerMeter = density;
         inst.lightmapped = !dynamic && mesh.hasLightmapUV();
         ctx.scene->instances.push_back(inst);
       }
@@ -179,7 +182,7 @@ Status importSceneGraph(const ImportContext& ctx) {
     }
     if (auto s = addPunctualLight(ctx, n, cur.node, world); !s) return s;
     if (auto s = addCamera(ctx, n, cur.node, world); !s) return s;
-    for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world, dynamic});
+    for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) stack.push_back({*c, world, dynamic, density});
   }
   return {};
 }

@@ -6,9 +6,9 @@ namespace {
 
 // Reasons for each number: docs/targets.md.
 constexpr TargetProfile kProfiles[] = {
-    {format::Target::Ios, "ios", kDialectEssl100, 2048, 1024, false, 32},
-    {format::Target::Mac, "mac", kDialectGlsl330 | kDialectEssl100, 4096, 2048, true, 32},
-    {format::Target::Pc, "pc", kDialectGlsl330 | kDialectEssl100, 8192, 4096, true, 32},
+    {format::Target::Ios, "ios", kDialectEssl100, 2048, 1024, 512, 1, false, 32},
+    {format::Target::Mac, "mac", kDialectGlsl330 | kDialectEssl100, 4096, 2048, 1024, 1, true, 32},
+    {format::Target::Pc, "pc", kDialectGlsl330 | kDialectEssl100, 8192, 4096, 1024, 1, true, 32},
 };
 
 }  // namespace
@@ -16,6 +16,11 @@ constexpr TargetProfile kProfiles[] = {
 const TargetProfile& targetProfile(format::Target target) {
   for (const auto& p : kProfiles) if (p.target == target) return p;
   return kProfiles[2];
+}
+
+double defaultLightmapBudget(format::Target target) {
+  const TargetProfile& p = targetProfile(target);
+  return double(p.lightmapBudgetPages) * double(p.lightmapBudgetPage) * double(p.lightmapBudgetPage);
 }
 
 std::optional<format::Target> parseTarget(const std::string& name) {

@@ -62,12 +62,14 @@ struct BakeOptions {
   double autoEpsilon = 0.0;    // --bounce-epsilon; 0 = from quality
   std::optional<bool> bounceExtrapolation;  // --bounce-extrapolation on|off; unset = from quality
   double laterPassRays = 0.0;  // --later-pass-rays F in (0, 1]; 0 = from quality
-  float texelsPerMeter = 0.0f; // 0 = scene extras.glim.texelsPerMeter, else 4
+  float texelsPerMeter = 0.0f; // --texels-per-meter; 0 = the budget's (docs/bake.md "Density and probes")
+  double lightmapBudget = 0.0; // --lightmap-budget: valid texels to aim for; 0 = the scene's density, else the target's budget
   int threads = 0;             // 0 = all cores
   uint32_t seed = 1;           // --seed: the captures' sample patterns (the output depends on it, not on threads)
   int shadowMapResolution = 0; // 0 = from quality
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
-  float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = 2 m
+  float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = from its bounds and the probe budget
+  int probeBudget = 0;         // --probe-budget: most probes of the default volume; 0 = 4096
   // Lightmap or probes per instance (docs/bake.md "Lightmap or probes"); unset = 16 and 1.
   UnwrapMode unwrap = UnwrapMode::Auto;  // --unwrap auto|always|never
   double lightmapMinTexels = -1.0;  // --lightmap-min-texels: smaller surfaces (in texels) are probe-lit

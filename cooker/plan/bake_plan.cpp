@@ -137,13 +137,27 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.bounceExtrapolation = o.bounceExtrapolation.value_or(p.bounceExtrapolation);
   s.laterPassRays = o.laterPassRays > 0.0 ? o.laterPassRays : p.laterPassRays;
   s.jitter = p.jitter;
-  s.texelsPerMeter = o.texelsPerMeter > 0.0f ? o.texelsPerMeter
-                     : scene && scene->texelsPerMeter ? *scene->texelsPerMeter
-                                                      : 4.0f;
+  // The density: given, else what prepareLightmaps chose (lightmap_policy.h), else the scene's,
+  // else 4 texels/m for a scene that never went through prepareLightmaps.
+  if (o.texelsPerMeter > 0.0f) {
+    s.texelsPerMeter = o.texelsPerMeter;
+    s.densitySource = "--texels-per-meter";
+  } else if (scene && scene->lightmapDensity) {
+    s.texelsPerMeter = scene->lightmapDensity->texelsPerMeter;
+    s.densitySource = scene->lightmapDensity->source;
+    s.lightmapBudget = scene->lightmapDensity->budget;
+  } else if (scene && scene->texelsPerMeter) {
+    s.texelsPerMeter = *scene->texelsPerMeter;
+    s.densitySource = "extras.glim.texelsPerMeter";
+  } else {
+    s.texelsPerMeter = 4.0f;
+    s.densitySource = "the fallback for a scene without prepareLightmaps";
+  }
   s.shadowMapResolution = o.shadowMapResolution > 0 ? o.shadowMapResolution : p.shadowMapResolution;
   s.staticShadowRays = o.staticShadowRays;
-  s.probeSpacing = o.probeSpacing > 0.0f ? o.probeSpacing : 2.0f;
+  s.probeSpacing = o.probeSpacing > 0.0f ? o.probeSpacing : 0.0f;
   s.probeSpacingForced = o.probeSpacing > 0.0f;
+  s.probeBudget = o.probeBudget > 0 ? o.probeBudget : 4096;
   s.seed = o.seed;
   s.unwrap = o.unwrap;
   s.lightmapMinTexels = o.lightmapMinTexels >= 0.0 ? o.lightmapMinTexels : 16.0;
@@ -371,7 +385,11 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
                                             ? ", spacing " + num(plan.settings.probeSpacing) + " m (--probe-spacing)"
                                             : std::string()));
     else if (!content.empty())
-      decide(Effect::Probes, true, content + ": a default volume around them, spacing " + num(plan.settings.probeSpacing) + " m");
+      decide(Effect::Probes, true, content + ": a default volume around them, " +
+                                       (plan.settings.probeSpacingForced
+                                            ? "spacing " + num(plan.settings.probeSpacing) + " m (--probe-spacing)"
+                                            : "spaced by its size for at most " + std::to_string(plan.settings.probeBudget) +
+                                                  " probes"));
     else
       decide(Effect::Probes, false, "no probe volume given and no dynamic or probe-lit static content");
     bool hasGeometry = false;
@@ -442,8 +460,11 @@ std::string BakePlan::json(int indent) const {
       {"texelsPerMeter", num(s.texelsPerMeter)},
       {"shadowMapResolution", std::to_string(s.shadowMapResolution)},
       {"staticShadow", jsonString(s.staticShadowRays ? "rays" : "map")},
-      {"probeSpacing", num(s.probeSpacing)},
+      {"probeSpacing", s.probeSpacing > 0.0f ? num(s.probeSpacing) : jsonString("auto")},
   };
+  if (!s.densitySource.empty()) kv.insert(kv.begin() + 12, {"density", jsonString(s.densitySource)});
+  if (s.lightmapBudget > 0.0) kv.insert(kv.begin() + 13, {"lightmapBudget", std::to_string(std::llround(s.lightmapBudget))});
+  if (s.probeBudget != 4096) kv.emplace_back("probeBudget", std::to_string(s.probeBudget));
   if (s.seed != 1) kv.emplace_back("seed", std::to_string(s.seed));
   if (!sky.empty()) kv.emplace_back("sky", jsonString(sky));
   if (!sun.empty()) kv.emplace_back("sun", jsonString(sun));

@@ -48,11 +48,14 @@ struct BakeSettings {
   double laterPassRays = 1.0;
   int maxPasses = 100;
   bool jitter = false;
-  float texelsPerMeter = 4.0f;
+  float texelsPerMeter = 4.0f;  // the lightmap density (docs/bake.md "Density and probes")
+  std::string densitySource;    // where it came from, in words ("--lightmap-budget 65536", ...)
+  double lightmapBudget = 0.0;  // the valid texels the density was searched for; 0 = given
   int shadowMapResolution = 8192;
   bool staticShadowRays = false;
-  float probeSpacing = 2.0f;
+  float probeSpacing = 0.0f;        // the default volume's; 0 = from its bounds and probeBudget
   bool probeSpacingForced = false;  // --probe-spacing given: it also replaces the scene's volumes' spacing
+  int probeBudget = 4096;           // most probes of the default volume (--probe-budget)
   uint32_t seed = 1;
   UnwrapMode unwrap = UnwrapMode::Auto;
   double lightmapMinTexels = 16.0;

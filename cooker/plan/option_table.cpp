@@ -197,7 +197,9 @@ std::vector<BakeOptionSpec> makeTable() {
                [](const O& o) { return numGiven(o.laterPassRays, 0.0); },
                [](const S& s) { return num(s.laterPassRays); }});
   t.push_back({"texels-per-meter", OptionType::Number, "T", 0, 1e4, true, "",
-               "Lightmap density; unset: the scene's extras.glim.texelsPerMeter, else 4.",
+               "Lightmap density, texels per metre; forces it (a node's extras.glim.texelsPerMeter still "
+               "decides for its instances). Unset: the density that fills --lightmap-budget (docs/bake.md "
+               "\"Density and probes\").",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
                  double x = 0;
                  if (Status s = checkNumber(sp, v, x); !s) return s;
@@ -205,6 +207,15 @@ std::vector<BakeOptionSpec> makeTable() {
                  return {};
                },
                [](const O& o) { return numGiven(o.texelsPerMeter, 0.0f); },
+               nullptr});
+  t.push_back({"lightmap-budget", OptionType::Number, "TEXELS", 16, 1e9, false, "",
+               "Valid lightmap texels to aim for: the density is searched (on the packed atlas's texel "
+               "count) for the largest one that stays within it, after the lightmap-or-probes policy at that "
+               "density. Unset: the scene's extras.glim.texelsPerMeter when it has one, else the target's "
+               "default budget (ios 262144, mac and pc 1048576: one page of 512^2 / 1024^2; with several "
+               "targets the smallest).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.lightmapBudget); },
+               [](const O& o) { return numGiven(o.lightmapBudget, 0.0); },
                nullptr});
   t.push_back({"shadow-map-res", OptionType::Int, "N", 16, 16384, false, "",
                "Texels per side of the sun's whole-level shadow map that the distance field and the probes' "
@@ -225,7 +236,8 @@ std::vector<BakeOptionSpec> makeTable() {
                [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
   t.push_back({"probe-spacing", OptionType::Number, "M", 0, 1000, true, "",
                "Metres between probes: of the default volume around probe-lit and dynamic content and, when "
-               "given, of the volumes in extras.glim.probes too.",
+               "given, of the volumes in extras.glim.probes too. Unset: the default volume's spacing comes "
+               "from its size and --probe-budget.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
                  double x = 0;
                  if (Status s = checkNumber(sp, v, x); !s) return s;
@@ -233,7 +245,14 @@ std::vector<BakeOptionSpec> makeTable() {
                  return {};
                },
                [](const O& o) { return numGiven(o.probeSpacing, 0.0f); },
-               [](const S& s) { return num(s.probeSpacing); }});
+               [](const S& s) { return s.probeSpacing > 0.0f ? num(s.probeSpacing) : std::string("auto"); }});
+  t.push_back({"probe-budget", OptionType::Int, "N", 1, 262144, false, "",
+               "The most probes of the default volume: its spacing is the smallest (at least 0.1 m) whose "
+               "lattice over the probe-lit and dynamic content's bounds, half a spacing beyond them, has at "
+               "most N probes.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.probeBudget); },
+               [](const O& o) { return intGiven(o.probeBudget, 0); },
+               [](const S& s) { return std::to_string(s.probeBudget); }});
   t.push_back({"sky", OptionType::Text, "R,G,B|FILE", 0, 0, false, "",
                "Replace the scene's sky: a constant linear radiance, or an equirectangular HDR/EXR image (read "
                "with OpenImageIO) for the bake, the probes and the prefiltered sky. A scene with no light at all "
@@ -413,6 +432,8 @@ Status validateBakeOptions(const BakeOptions& options) {
     BakeOptions scratch;
     if (Status s = applyBakeOption(scratch, spec, given); !s) return s;
   }
+  if (options.texelsPerMeter > 0.0f && options.lightmapBudget > 0.0)
+    return makeError("--texels-per-meter and --lightmap-budget both decide the lightmap density: give one of them");
   if (options.adaptiveRays && options.sampler && *options.sampler != CaptureSampler::Hemisphere)
     return makeError("--adaptive-rays needs the hemisphere sampler (--sampler hemisphere)");
   return {};

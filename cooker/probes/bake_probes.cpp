@@ -52,6 +52,8 @@ Result<ProbeBake> bakeProbes(const Scene& scene, const RadianceCapture& capture,
   if (!(options.maxBackFaceShare >= 0.0f && options.maxBackFaceShare <= 1.0f))
     return makeError(name + ": probe back-face share must be in [0, 1]");
   if (options.threads < 0) return makeError(name + ": probe bake threads must be >= 0");
+  if (!(options.maxPushOut >= 0.0f && options.maxPushOut <= 4.0f))
+    return makeError(name + ": probe push-out must be in [0, 4] spacings");
   if (!finalRadiance) return makeError(name + ": probe bake needs the final radiance of the lightmap bake");
 
   auto placement = placeProbeGrids(scene, options.placement);
@@ -81,11 +83,74 @@ Result<ProbeBake> bakeProbes(const Scene& scene, const RadianceCapture& capture,
     return glm::vec3(inside ? 1.0f : 0.0f);
   };
   CaptureResult validity = capture.capture(points, backFaces, co);
+  auto shareOf = [](const CaptureResult& r, size_t i) {
+    return std::clamp(float(double(r.sh[i].c[0].x) / (kFourPi * math::kShY0)), 0.0f, 1.0f);
+  };
+  std::vector<float> share(points.size());
+  for (size_t i = 0; i < points.size(); ++i) share[i] = shareOf(validity, i);
+
+  // Push-out: an invalid probe tries the 26 directions to its lattice neighbours at 0.3, 0.6
+  // and 0.9 of the push-out reach (a step never lands on a face that lies on the lattice's
+  // half-spacing margin), nearest first, and moves to the first place that sees few enough
+  // back faces. Probes inside a solid wall or under a floor get the light of the room beside
+  // them instead of none; deterministic (a fixed candidate order, one batched capture per
+  // distance).
+  std::vector<glm::vec3> offsets(points.size(), glm::vec3(0.0f));
+  if (options.maxPushOut > 0.0f) {
+    std::vector<glm::vec3> dirs;
+    for (int z = -1; z <= 1; ++z)
+      for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+          if (x || y || z) dirs.push_back(glm::normalize(glm::vec3(float(x), float(y), float(z))));
+    // Axes first, then edges, then corners: the shortest way out of a wall is usually straight.
+    std::stable_sort(dirs.begin(), dirs.end(), [](const glm::vec3& a, const glm::vec3& b) {
+      auto zeros = [](const glm::vec3& d) { return int(d.x == 0.0f) + int(d.y == 0.0f) + int(d.z == 0.0f); };
+      return zeros(a) > zeros(b);
+    });
+    std::vector<size_t> pending;
+    std::vector<float> spacingOf(points.size(), 0.0f);
+    {
+      size_t k = 0;
+      for (const ProbeGridLayout& g : placement->grids)
+        for (size_t i = 0; i < g.probeCount(); ++i, ++k) {
+          spacingOf[k] = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+          if (share[k] > options.maxBackFaceShare) pending.push_back(k);
+        }
+    }
+    for (float f : {0.3f, 0.6f, 0.9f}) {
+      if (pending.empty()) break;
+      std::vector<CapturePoint> candidates;
+      for (size_t k : pending)
+        for (const glm::vec3& d : dirs)
+          candidates.push_back({points[k].position + d * (f * options.maxPushOut / 0.9f * spacingOf[k]),
+                                glm::vec3(0.0f, 1.0f, 0.0f), true});
+      CaptureResult r = capture.capture(candidates, backFaces, co);
+      bake.rays += r.stats.rays;
+      std::vector<size_t> still;
+      for (size_t p = 0; p < pending.size(); ++p) {
+        const size_t k = pending[p];
+        bool moved = false;
+        for (size_t d = 0; d < dirs.size() && !moved; ++d) {
+          const size_t c = p * dirs.size() + d;
+          const float sc = shareOf(r, c);
+          if (sc <= options.maxBackFaceShare) {
+            offsets[k] = candidates[c].position - points[k].position;
+            points[k].position = candidates[c].position;
+            share[k] = sc;
+            moved = true;
+          }
+        }
+        if (moved) ++bake.movedProbes;
+        else still.push_back(k);
+      }
+      pending = std::move(still);
+    }
+  }
 
   co.cubeResolution = options.cubeResolution;
   co.progress = options.progress;
   CaptureResult lit = capture.capture(points, finalRadiance, co);
-  bake.rays = validity.stats.rays + lit.stats.rays;
+  bake.rays += validity.stats.rays + lit.stats.rays;
 
   std::vector<glm::vec3> positions(points.size());
   for (size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
@@ -110,9 +175,9 @@ Result<ProbeBake> bakeProbes(const Scene& scene, const RadianceCapture& capture,
     g.shadow.assign(shadow.begin() + long(next), shadow.begin() + long(next + n));
     g.valid.resize(n);
     g.backFaceShare.resize(n);
+    g.offset.assign(offsets.begin() + long(next), offsets.begin() + long(next + n));
     for (size_t i = 0; i < n; ++i) {
-      const float share = float(double(validity.sh[next + i].c[0].x) / (kFourPi * math::kShY0));
-      g.backFaceShare[i] = std::clamp(share, 0.0f, 1.0f);
+      g.backFaceShare[i] = share[next + i];
       g.valid[i] = g.backFaceShare[i] > options.maxBackFaceShare ? 0 : 1;
       if (!g.valid[i]) ++bake.invalidProbes;
       if (g.shadow[i] < 0.5f) ++bake.shadowedProbes;
@@ -120,6 +185,11 @@ Result<ProbeBake> bakeProbes(const Scene& scene, const RadianceCapture& capture,
     next += n;
     bake.grids.push_back(std::move(g));
   }
+  if (bake.movedProbes)
+    bake.notes.push_back("probes: " + std::to_string(bake.movedProbes) + " of " + std::to_string(bake.probes) +
+                         " pushed out of geometry (captured up to " + std::to_string(int(options.maxPushOut * 100.0f + 0.5f)) +
+                         " % of a spacing from their lattice point), " + std::to_string(bake.invalidProbes) +
+                         " left invalid");
   if (bake.invalidProbes == bake.probes)
     bake.warnings.push_back(name + ": every probe is inside geometry (more than " +
                             std::to_string(int(options.maxBackFaceShare * 100.0f)) +

@@ -28,6 +28,10 @@ struct ProbeBakeOptions {
   int cubeResolution = 32;          // capture of the lighting, texels per cube face edge
   int validityCubeResolution = 8;   // capture that counts back faces (coarse: walls are large)
   float maxBackFaceShare = 0.1f;    // above this solid-angle share of back faces, a probe is invalid
+  // A probe inside geometry is first looked for a place nearby, up to this share of its
+  // grid's spacing away, where it sees few enough back faces; captured there, it stays at its
+  // lattice point in the level (docs/probes.md "Validity"). 0: no push-out.
+  float maxPushOut = 0.9f;
   bool jitter = false;
   uint32_t seed = 1;
   int threads = 0;                  // 0 = all cores; the result does not depend on it
@@ -42,12 +46,14 @@ struct BakedProbeGrid {
   std::vector<uint8_t> valid;         // 1 = outside geometry
   std::vector<float> shadow;          // sun visibility in [0, 1]
   std::vector<float> backFaceShare;   // solid-angle share of single-sided back faces seen
+  std::vector<glm::vec3> offset;      // where the probe was captured, from its lattice point (0: there)
 };
 
 struct ProbeBake {
   std::vector<BakedProbeGrid> grids;
   size_t probes = 0;
   size_t invalidProbes = 0;
+  size_t movedProbes = 0;      // pushed out of geometry: valid, captured off their lattice point
   size_t shadowedProbes = 0;   // sun visibility below 0.5
   uint64_t rays = 0;
   double seconds = 0.0;

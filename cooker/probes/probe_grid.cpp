@@ -75,10 +75,34 @@ ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, floa
   return g;
 }
 
+float autoProbeSpacing(const Bounds& b, size_t budget, float minSpacing) {
+  const glm::dvec3 e = glm::max(glm::dvec3(b.max) - glm::dvec3(b.min), glm::dvec3(0.0));
+  budget = std::max<size_t>(budget, 1);
+  auto probes = [&](double s) {
+    double n = 1.0;
+    for (int a = 0; a < 3; ++a) n *= std::floor(e[a] / s) + 2.0;
+    return n;
+  };
+  double lo = std::max(1e-3, double(minSpacing));
+  if (probes(lo) <= double(budget)) return float(lo);
+  double hi = lo;
+  while (probes(hi) > double(budget)) hi *= 2.0;  // 2^3 probes (one cell) fit any budget >= 8
+  for (int i = 0; i < 60; ++i) {  // bisection: the count only falls as s grows
+    const double mid = 0.5 * (lo + hi);
+    (probes(mid) <= double(budget) ? hi : lo) = mid;
+  }
+  // Rounded up to 3 significant digits (a spacing a person can read), still within the budget.
+  const double step = std::pow(10.0, std::floor(std::log10(hi)) - 2.0);
+  double s = std::ceil(hi / step - 1e-9) * step;
+  if (probes(s) > double(budget)) s = hi;
+  return float(s);
+}
+
 Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementOptions& options) {
   const std::string name = sceneName(scene);
-  if (!(options.defaultSpacing > 0.0f) || !std::isfinite(options.defaultSpacing))
-    return makeError(name + ": probe spacing must be a positive number of metres, got " + num(options.defaultSpacing));
+  if (!(options.defaultSpacing >= 0.0f) || !std::isfinite(options.defaultSpacing))
+    return makeError(name + ": probe spacing must be a positive number of metres (or 0: from the content), got " +
+                     num(options.defaultSpacing));
   if (options.maxProbesPerGrid < 1) return makeError(name + ": probe cap per grid must be at least 1");
 
   ProbePlacement out;
@@ -121,8 +145,13 @@ Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementO
   }
   if (!finite(b.min) || !finite(b.max))
     return makeError(name + ": probe-lit content has non-finite vertex positions; cannot place probes");
-  const glm::vec3 margin(options.defaultSpacing * 0.5f);
-  add(b.min - margin, b.max + margin, options.defaultSpacing, what);
+  float spacing = options.spacingOverride > 0.0f ? options.spacingOverride : options.defaultSpacing;
+  if (!(spacing > 0.0f)) {
+    spacing = autoProbeSpacing(b, options.probeBudget, options.minAutoSpacing);
+    what += " (spacing from its size, at most " + std::to_string(options.probeBudget) + " probes)";
+  }
+  const glm::vec3 margin(spacing * 0.5f);
+  add(b.min - margin, b.max + margin, spacing, what);
   return out;
 }
 

@@ -33,7 +33,11 @@ struct ProbeGridLayout {
 constexpr int kMaxProbesPerAxis = 65536;
 
 struct ProbePlacementOptions {
-  float defaultSpacing = 2.0f;               // metres, for the default box (scene boxes carry their own)
+  // Metres, for the default box (scene boxes carry their own); 0 = the smallest spacing, at
+  // least minAutoSpacing, whose lattice over the content has at most probeBudget probes.
+  float defaultSpacing = 2.0f;
+  size_t probeBudget = 4096;
+  float minAutoSpacing = 0.25f;
   size_t maxProbesPerGrid = 64 * 64 * 64;    // beyond it the spacing widens (warned)
   // The bake plan's forced cases: every static instance counts as probe-lit (the lightmap is
   // left out), and with nothing probe-lit the default volume spans the whole scene.
@@ -56,6 +60,11 @@ Bounds probeLitBounds(const Scene& scene, bool everythingProbeLit = false);
 // axis has more than kMaxProbesPerAxis.
 ProbeGridLayout layoutProbeGrid(const glm::vec3& min, const glm::vec3& max, float spacing, size_t maxProbes,
                                 bool* widened = nullptr);
+
+// The default volume's spacing from the content's bounds: the smallest s >= minSpacing whose
+// lattice over the bounds grown by s/2 on every side (floor(extent/s) + 2 probes per axis)
+// has at most `budget` probes.
+float autoProbeSpacing(const Bounds& content, size_t budget, float minSpacing);
 
 // Errors name the scene file and the probe volume (non-finite box, spacing <= 0).
 Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementOptions& options);

@@ -230,7 +230,7 @@ ChartLayout packRectangles(const std::vector<ChartShape>& charts, double density
   return layout;
 }
 
-ChartLayout packProfiles(const std::vector<ChartShape>& charts, double density, int padding) {
+ChartLayout packProfiles(const std::vector<ChartShape>& charts, double density, int padding, bool square) {
   ChartLayout layout;
   // Four quarter turns per chart: a half turn puts a chart's other side down.
   std::vector<std::array<Footprint, 4>> turns(charts.size());
@@ -272,7 +272,8 @@ ChartLayout packProfiles(const std::vector<ChartShape>& charts, double density, 
       usedW = std::max(usedW, d.x + f.width);
       usedH = std::max(usedH, d.top);
     }
-    const long long used = static_cast<long long>(usedW) * usedH;
+    const long long used = square ? static_cast<long long>(std::max(usedW, usedH)) * std::max(usedW, usedH)
+                                  : static_cast<long long>(usedW) * usedH;
     if (bestArea < 0 || used < bestArea) {
       bestArea = used;
       layout.charts = std::move(placed);
@@ -289,9 +290,9 @@ glm::dvec2 placeUv(const ChartPlacement& p, double texelsPerUnit, const glm::dve
   return p.offset + rotate(u, std::cos(p.angle), std::sin(p.angle)) * texelsPerUnit - p.origin;
 }
 
-ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding) {
+ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square) {
   ChartLayout layout = charts.size() > kProfileChartLimit ? packRectangles(charts, texelsPerUnit, padding)
-                                                          : packProfiles(charts, texelsPerUnit, padding);
+                                                          : packProfiles(charts, texelsPerUnit, padding, square);
   layout.texelsPerUnit = texelsPerUnit;
   layout.width = std::max(layout.width, 1);
   layout.height = std::max(layout.height, 1);

@@ -44,7 +44,9 @@ struct ChartLayout {
   bool profiles = true;           // false: rectangles (more than kProfileChartLimit charts)
 };
 
-ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding);
+// `square`: of the strip widths tried, keep the layout whose longer side is shortest (it
+// will fill a square page alone) instead of the one of least area.
+ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square = false);
 
 // Where UV u of a chart placed as p lands, in texels.
 glm::dvec2 placeUv(const ChartPlacement& p, double texelsPerUnit, const glm::dvec2& u);

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <thread>
 
+#include "cooker/unwrap/mesh_charts.h"
 #include "cooker/unwrap/mesh_topology.h"
 #include "cooker/unwrap/pack_charts.h"
 #include "cooker/unwrap/parametrise_chart.h"
@@ -36,14 +37,16 @@ std::string count(size_t n, const char* what) { return std::to_string(n) + " " +
 
 }  // namespace
 
-Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::string& label) {
+Result<MeshCharts> chartMesh(const Mesh& mesh, const UnwrapOptions& o, const std::string& label) {
   const auto start = std::chrono::steady_clock::now();
   if (!(o.texelsPerUnit > 0.0) || !std::isfinite(o.texelsPerUnit))
     return makeError(label + ": unwrap: texels per unit must be positive, got " + std::to_string(o.texelsPerUnit));
   if (o.padding < 2 || o.padding > 64) return makeError(label + ": unwrap: padding must be in [2, 64], got " + std::to_string(o.padding));
   if (o.maxLayoutSize < 16) return makeError(label + ": unwrap: the largest layout must be at least 16 texels");
-  UnwrapStats st;
-  const WeldedMesh w = weldMesh(mesh);
+  MeshCharts out;
+  UnwrapStats& st = out.stats;
+  out.welded = weldMesh(mesh);
+  const WeldedMesh& w = out.welded;
   st.triangles = w.triangleCount();
   for (const Primitive& p : mesh.primitives) st.verticesBefore += p.positions.size();
   if (st.triangles == 0) return makeError(label + ": unwrap: no triangles");
@@ -64,7 +67,8 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
   SegmentOptions so;
   so.maxConeAngle = o.maxConeAngleDegrees * 3.14159265358979323846 / 180.0;
   int chartCount = 0;
-  std::vector<int32_t> chart = segmentCharts(w, so, chartCount);
+  std::vector<int32_t>& chart = out.chartOfTriangle;
+  chart = segmentCharts(w, so, chartCount);
   std::vector<std::vector<uint32_t>> members;
   auto collect = [&] {
     members.assign(static_cast<size_t>(chartCount), {});
@@ -75,7 +79,7 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
   // Flatten; charts that fold or stretch more than allowed are segmented again with a
   // narrower cone (developable parts keep their large charts), down to kSplitLevels times.
   const int threads = o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()));
-  std::vector<ChartUv> flat;
+  std::vector<ChartUv>& flat = out.flat;
   std::vector<double> chartL2;
   std::vector<size_t> pending(members.size());
   std::iota(pending.begin(), pending.end(), 0);
@@ -103,7 +107,7 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
     for (int c = before; c < chartCount; ++c) pending.push_back(size_t(c));
   }
   // Zero-area triangles share one extra chart that maps them to a point.
-  const int32_t pointChart = w.zeroAreaTriangles ? chartCount : -1;
+  const int32_t pointChart = out.pointChart = w.zeroAreaTriangles ? chartCount : -1;
   const size_t charts = size_t(chartCount) + (pointChart >= 0 ? 1 : 0);
   flat.resize(charts);
   if (pointChart >= 0) {
@@ -118,7 +122,8 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
     st.warnings.push_back(label + ": " + count(st.foldedCharts, "charts") +
                           " folded over under LSCM and were projected onto their mean plane instead");
 
-  std::vector<ChartShape> shapes(charts);
+  std::vector<ChartShape>& shapes = out.shapes;
+  shapes.resize(charts);
   for (size_t c = 0; c < charts; ++c) {
     shapes[c].uv = flat[c].uv;
     if (int32_t(c) == pointChart) continue;
@@ -127,29 +132,57 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
       for (int k = 0; k < 3; ++k)
         shapes[c].triangles.push_back(uint32_t(std::lower_bound(pts.begin(), pts.end(), w.corners[3 * size_t(t) + size_t(k)]) - pts.begin()));
   }
+  for (size_t t = 0; t < chart.size(); ++t)
+    if (chart[t] >= 0) out.surfaceArea += w.areas[t];
+  st.charts = int(charts);
+  st.triangles = w.triangleCount();
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+Result<ChartLayout> layoutCharts(const MeshCharts& mc, const UnwrapOptions& o, const std::string& label,
+                                 std::vector<std::string>& warnings) {
+  if (!(o.texelsPerUnit > 0.0) || !std::isfinite(o.texelsPerUnit))
+    return makeError(label + ": unwrap: texels per unit must be positive, got " + std::to_string(o.texelsPerUnit));
   double density = o.texelsPerUnit;
-  ChartLayout layout = packCharts(shapes, density, o.padding);
+  ChartLayout layout = packCharts(mc.shapes, density, o.padding);
   for (int attempt = 0; attempt < 8 && std::max(layout.width, layout.height) > o.maxLayoutSize; ++attempt) {
     density *= 0.97 * double(o.maxLayoutSize) / double(std::max(layout.width, layout.height));
-    layout = packCharts(shapes, density, o.padding);
+    layout = packCharts(mc.shapes, density, o.padding);
   }
   if (std::max(layout.width, layout.height) > o.maxLayoutSize)
-    return makeError(label + ": unwrap: " + std::to_string(charts) + " charts do not fit a " +
+    return makeError(label + ": unwrap: " + std::to_string(mc.shapes.size()) + " charts do not fit a " +
                      std::to_string(o.maxLayoutSize) + "² layout even at " + std::to_string(density) + " texels per unit");
   if (density < o.texelsPerUnit)
-    st.warnings.push_back(label + ": lightmap layout too large for " + std::to_string(o.maxLayoutSize) +
-                          "²; made at " + std::to_string(density) + " texels per unit instead of " +
-                          std::to_string(o.texelsPerUnit));
-  st.charts = int(charts);
-  st.width = layout.width;
-  st.height = layout.height;
+    warnings.push_back(label + ": lightmap layout too large for " + std::to_string(o.maxLayoutSize) +
+                       "²; made at " + std::to_string(density) + " texels per unit instead of " +
+                       std::to_string(o.texelsPerUnit));
+  return layout;
+}
+
+UnwrapStats applyCharts(Mesh& mesh, const MeshCharts& mc, const std::vector<ChartPlacement>& placements,
+                        double density, int width, int height, int group) {
+  const auto start = std::chrono::steady_clock::now();
+  UnwrapStats st = mc.stats;
+  const WeldedMesh& w = mc.welded;
+  const std::vector<int32_t>& chart = mc.chartOfTriangle;
+  const std::vector<ChartUv>& flat = mc.flat;
+  const int32_t pointChart = mc.pointChart;
+  st.width = width;
+  st.height = height;
   st.texelsPerUnit = density;
-  st.rectOccupancy = layout.rectOccupancy;
-  st.texelOccupancy = layout.texelOccupancy;
+  long long rects = 0, touched = 0;
+  for (const ChartPlacement& p : placements) {
+    rects += static_cast<long long>(p.width) * p.height;
+    touched += static_cast<long long>(p.texels);
+  }
+  st.rectOccupancy = double(rects) / (double(width) * double(height));
+  st.texelOccupancy = double(touched) / (double(width) * double(height));
+  st.verticesAfter = 0;
 
   // Texel position of (chart, welded point).
   auto texelOf = [&](int32_t c, uint32_t point) -> glm::dvec2 {
-    const ChartPlacement& p = layout.charts[size_t(c)];
+    const ChartPlacement& p = placements[size_t(c)];
     if (c == pointChart) return p.offset;
     const ChartUv& f = flat[size_t(c)];
     const size_t i = size_t(std::lower_bound(f.points.begin(), f.points.end(), point) - f.points.begin());
@@ -164,7 +197,7 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
   stretchUv.reserve(st.triangles * 3);
   double chartTexelArea = 0.0;
   st.chartOfTriangle.resize(st.triangles);
-  const glm::dvec2 size(layout.width, layout.height);
+  const glm::dvec2 size(width, height);
   size_t tri = 0;
   for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
     const Primitive& src = mesh.primitives[pi];
@@ -217,9 +250,22 @@ Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::st
   const Stretch s = measureStretch(stretchP, stretchUv);
   st.l2Stretch = s.l2;
   st.lInfStretch = s.lInf;
-  st.occupancy = chartTexelArea / (double(layout.width) * double(layout.height));
+  st.occupancy = chartTexelArea / (double(width) * double(height));
   for (size_t pi = 0; pi < out.size(); ++pi) mesh.primitives[pi] = std::move(out[pi]);
-  mesh.lightmapGrid = LightmapGrid{layout.width, layout.height, float(density)};
+  mesh.lightmapGrid = LightmapGrid{width, height, float(density), group};
+  st.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return st;
+}
+
+Result<UnwrapStats> unwrapMesh(Mesh& mesh, const UnwrapOptions& o, const std::string& label) {
+  const auto start = std::chrono::steady_clock::now();
+  auto charts = chartMesh(mesh, o, label);
+  if (!charts) return charts.error();
+  std::vector<std::string> warnings;
+  auto layout = layoutCharts(*charts, o, label, warnings);
+  if (!layout) return layout.error();
+  UnwrapStats st = applyCharts(mesh, *charts, layout->charts, layout->texelsPerUnit, layout->width, layout->height);
+  for (std::string& s : warnings) st.warnings.push_back(std::move(s));
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return st;
 }
