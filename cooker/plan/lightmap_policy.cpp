@@ -277,7 +277,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
   trialScene.sourcePath = scene.sourcePath;
   trialScene.instances = scene.instances;
   trialScene.meshes = scene.meshes;
-  auto evaluate = [&](double T, bool keepMeshes) -> Result<Trial> {
+  auto evaluate = [&](double T, bool keepMeshes, int attempts) -> Result<Trial> {
     Trial t;
     t.texelsPerMeter = T;
     t.lightmapped.assign(scene.instances.size(), 0);
@@ -307,7 +307,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
           all.push_back(std::move(scaled));
         }
       }
-      const unwrap::ChartLayout joint = unwrap::packCharts(all, 1.0, UnwrapOptions{}.padding, true);
+      const unwrap::ChartLayout joint = unwrap::packCharts(all, 1.0, UnwrapOptions{}.padding, true, attempts);
       if (std::max(joint.width, joint.height) <= maxLayout) {
         for (size_t k = 0; k < shared.size(); ++k) {
           const size_t m = shared[k];
@@ -327,6 +327,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
         UnwrapOptions uo;
         uo.texelsPerUnit = layoutDensity[m];
         uo.maxLayoutSize = maxLayout;
+        uo.packAttempts = attempts;
         auto layout = layoutCharts(*charts[m], uo, meshLabel(scene, m), warnings);
         if (!layout) return layout.error();
         Mesh mesh = scene.meshes[m];
@@ -369,7 +370,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
     size_t bestTexels = 0;
     double prevT = 0.0, prevTexels = 0.0;
     for (int step = 0; step < 16; ++step) {
-      auto trial = evaluate(T, false);
+      auto trial = evaluate(T, false, 1);
       if (!trial) return trial.error();
       ++density.steps;
       const double c = double(trial->texels);
@@ -405,9 +406,18 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
     (void)bestTexels;
   }
 
-  // 5. The chosen density, kept.
-  auto finalTrial = evaluate(T, true);
+  // 5. The chosen density, laid out with every strip width the packers try (the search used
+  //    one: the texel count hardly depends on it); should that count exceed the budget, the
+  //    density steps down until it does not.
+  Result<Trial> finalTrial = evaluate(T, true, 3);
   if (!finalTrial) return finalTrial.error();
+  for (int fix = 0; fix < 4 && density.budget > 0.0 && double(finalTrial->texels) > density.budget; ++fix) {
+    T *= std::min(0.999, std::sqrt(density.budget / double(finalTrial->texels)));
+    out.unwrapped.clear();
+    finalTrial = evaluate(T, true, 3);
+    if (!finalTrial) return finalTrial.error();
+    ++density.steps;
+  }
   Trial& chosen = *finalTrial;
   density.texelsPerMeter = float(T);
   density.texels = chosen.texels;

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "cooker/atlas/raster_packer.h"
 #include "cooker/atlas/skyline_packer.h"
 
 namespace glim::cook::unwrap {
@@ -85,17 +86,17 @@ bool touches(int x, int y, const glm::dvec2 t[3], double orientation) {
   return true;
 }
 
-// A chart at one rotation: its conservative raster as column profiles.
+// A chart at one rotation: its conservative raster.
 struct Footprint {
   double angle = 0.0;
   glm::dvec2 origin{0.0};          // rotated UV × density at texel position (0.5, 0.5)
   int width = 0, height = 0;
   std::vector<int> bottom, top;    // per column: lowest touched row, highest + 1 (INT_MAX / INT_MIN: empty)
-  std::vector<int> grownBottom;    // per column of [-padding, width + padding): bottom of the grown raster
   size_t texels = 0;
+  RasterShape shape;               // the same texels as row runs (cooker/atlas/raster_packer.h)
 };
 
-Footprint rasterise(const ChartShape& chart, double angle, double density, int padding) {
+Footprint rasterise(const ChartShape& chart, double angle, double density) {
   Footprint f;
   f.angle = angle;
   const double c = std::cos(angle), s = std::sin(angle);
@@ -135,6 +136,21 @@ Footprint rasterise(const ChartShape& chart, double angle, double density, int p
         f.bottom[size_t(x)] = std::min(f.bottom[size_t(x)], y);
         f.top[size_t(x)] = std::max(f.top[size_t(x)], y + 1);
       }
+  // Row runs, for the raster packer.
+  f.shape.rows.assign(size_t(f.height), {});
+  for (int y = 0; y < f.height; ++y) {
+    const uint8_t* row = &raster[size_t(y) * size_t(f.width)];
+    for (int x = 0; x < f.width;) {
+      if (!row[x]) {
+        ++x;
+        continue;
+      }
+      int e = x;
+      while (e < f.width && row[e]) ++e;
+      f.shape.rows[size_t(y)].push_back({x, e});
+      x = e;
+    }
+  }
   // Trim empty columns and rows at the far ends (the raster was sized with a spare texel).
   while (f.width > 1 && f.top[size_t(f.width - 1)] == INT_MIN) {
     --f.width;
@@ -144,38 +160,10 @@ Footprint rasterise(const ChartShape& chart, double angle, double density, int p
   int maxTop = 1;
   for (int t : f.top) maxTop = std::max(maxTop, t);
   f.height = maxTop;
-  f.grownBottom.assign(size_t(f.width + 2 * padding), INT_MAX);
-  for (int j = -padding; j < f.width + padding; ++j) {
-    int b = INT_MAX;
-    for (int k = std::max(0, j - padding); k <= std::min(f.width - 1, j + padding); ++k) b = std::min(b, f.bottom[size_t(k)]);
-    f.grownBottom[size_t(j + padding)] = b == INT_MAX ? INT_MAX : b - padding;
-  }
+  f.shape.rows.resize(size_t(f.height));
+  f.shape.width = f.width;
+  f.shape.height = f.height;
   return f;
-}
-
-// Drops footprint f on the skyline: the lowest top over all x (then the leftmost).
-struct Drop {
-  int x = -1, y = 0, top = INT_MAX;
-  long long waste = 0;  // empty texels left under the chart's columns
-};
-Drop drop(const Footprint& f, const std::vector<int>& sky, int padding) {
-  Drop best;
-  const int w = int(sky.size());
-  for (int x = 0; x + f.width <= w; ++x) {
-    int y = 0;
-    for (int j = -padding; j < f.width + padding; ++j) {
-      const int col = x + j;
-      const int b = f.grownBottom[size_t(j + padding)];
-      if (col < 0 || col >= w || b == INT_MAX) continue;
-      y = std::max(y, sky[size_t(col)] - b);
-      if (y + f.height >= best.top) break;
-    }
-    if (y + f.height < best.top) best = {x, y, y + f.height, 0};
-  }
-  if (best.x >= 0)
-    for (int j = 0; j < f.width; ++j)
-      if (f.bottom[size_t(j)] != INT_MAX) best.waste += best.y + f.bottom[size_t(j)] - sky[size_t(best.x + j)];
-  return best;
 }
 
 ChartPlacement placement(const Footprint& f, int x, int y) {
@@ -230,56 +218,74 @@ ChartLayout packRectangles(const std::vector<ChartShape>& charts, double density
   return layout;
 }
 
-ChartLayout packProfiles(const std::vector<ChartShape>& charts, double density, int padding, bool square) {
+// Every chart, largest first, at the lowest place (then leftmost) of its four quarter turns
+// where its top ends lowest, into a strip: the raster packer puts charts into each other's
+// holes and concavities. Strip widths are tried around the square root of the area the
+// charts need; the layout of least area is kept (of the shortest longer side for `square`).
+ChartLayout packRaster(const std::vector<ChartShape>& charts, double density, int padding, bool square, int attempts) {
   ChartLayout layout;
-  // Four quarter turns per chart: a half turn puts a chart's other side down.
   std::vector<std::array<Footprint, 4>> turns(charts.size());
-  long long area = 0;
+  double need = 0.0;
   int widest = 1;
   for (size_t c = 0; c < charts.size(); ++c) {
     const double a = charts[c].triangles.empty() ? 0.0 : bestAngle(convexHull(charts[c].uv));
-    for (int k = 0; k < 4; ++k) turns[c][size_t(k)] = rasterise(charts[c], a + k * 1.5707963267948966, density, padding);
-    area += static_cast<long long>(turns[c][0].width + padding) * (turns[c][0].height + padding);
+    for (int k = 0; k < 4; ++k) turns[c][size_t(k)] = rasterise(charts[c], a + k * 1.5707963267948966, density);
+    const Footprint& f = turns[c][0];
+    // The chart's texels and half the padding around them: what it takes of a tight layout.
+    need += double(f.texels) + 0.5 * padding * 2.0 * double(f.width + f.height) + padding * padding;
     widest = std::max(widest, std::min(turns[c][0].width, turns[c][1].width));
   }
   std::vector<size_t> order(charts.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     const Footprint &x = turns[a][0], &y = turns[b][0];
-    return x.height != y.height ? x.height > y.height : x.width > y.width;
+    const long long ax = static_cast<long long>(x.width) * x.height, ay = static_cast<long long>(y.width) * y.height;
+    return ax != ay ? ax > ay : x.height > y.height;
   });
-  const int side = std::max(widest, int(std::ceil(std::sqrt(double(area)))));
-  long long bestArea = -1;
-  for (double factor : {1.0, 0.8, 1.25}) {
-    const int w = std::max(widest, int(std::ceil(side * factor)));
-    std::vector<int> sky(size_t(w), 0);
-    std::vector<ChartPlacement> placed(charts.size());
-    int usedW = 0, usedH = 0;
+  auto pack = [&](int w, std::vector<ChartPlacement>& placed, int& usedW, int& usedH) {
+    RasterPacker packer(w, padding);
+    placed.assign(charts.size(), {});
     for (size_t c : order) {
       size_t pick = 0;
-      Drop d;
+      RasterPacker::Place best;
+      int bestTop = INT_MAX;
       for (size_t k = 0; k < 4; ++k) {
-        const Drop e = drop(turns[c][k], sky, padding);
-        if (e.x >= 0 && (d.x < 0 || e.waste < d.waste || (e.waste == d.waste && (e.top < d.top || (e.top == d.top && e.x < d.x))))) {
-          d = e;
+        const Footprint& f = turns[c][k];
+        const auto at = packer.find(f.shape, bestTop == INT_MAX ? -1 : bestTop);
+        if (!at) continue;
+        const int top = at->y + f.height;
+        if (top < bestTop || (top == bestTop && (at->y < best.y || (at->y == best.y && at->x < best.x)))) {
+          bestTop = top;
+          best = *at;
           pick = k;
         }
       }
       const Footprint& f = turns[c][pick];
-      for (int j = 0; j < f.width; ++j)
-        if (f.top[size_t(j)] != INT_MIN) sky[size_t(d.x + j)] = std::max(sky[size_t(d.x + j)], d.y + f.top[size_t(j)]);
-      placed[c] = placement(f, d.x, d.y);
-      usedW = std::max(usedW, d.x + f.width);
-      usedH = std::max(usedH, d.top);
+      packer.place(f.shape, best);
+      placed[c] = placement(f, best.x, best.y);
     }
-    const long long used = square ? static_cast<long long>(std::max(usedW, usedH)) * std::max(usedW, usedH)
-                                  : static_cast<long long>(usedW) * usedH;
-    if (bestArea < 0 || used < bestArea) {
-      bestArea = used;
+    usedW = packer.usedWidth();
+    usedH = packer.height();
+  };
+  auto cost = [&](int w, int h) {
+    return square ? static_cast<long long>(std::max(w, h)) * std::max(w, h) : static_cast<long long>(w) * h;
+  };
+  long long bestCost = -1;
+  int w = std::max(widest, int(std::ceil(std::sqrt(need))));
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    std::vector<ChartPlacement> placed;
+    int usedW = 0, usedH = 0;
+    pack(w, placed, usedW, usedH);
+    if (bestCost < 0 || cost(usedW, usedH) < bestCost) {
+      bestCost = cost(usedW, usedH);
       layout.charts = std::move(placed);
       layout.width = usedW;
       layout.height = usedH;
     }
+    // Towards a square: the geometric mean of the strip and the height it gave.
+    const int next = std::max(widest, int(std::ceil(std::sqrt(double(w) * double(std::max(usedH, 1))))));
+    if (next == w) break;
+    w = next;
   }
   return layout;
 }
@@ -290,9 +296,9 @@ glm::dvec2 placeUv(const ChartPlacement& p, double texelsPerUnit, const glm::dve
   return p.offset + rotate(u, std::cos(p.angle), std::sin(p.angle)) * texelsPerUnit - p.origin;
 }
 
-ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square) {
+ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square, int attempts) {
   ChartLayout layout = charts.size() > kProfileChartLimit ? packRectangles(charts, texelsPerUnit, padding)
-                                                          : packProfiles(charts, texelsPerUnit, padding, square);
+                                                          : packRaster(charts, texelsPerUnit, padding, square, std::max(1, attempts));
   layout.texelsPerUnit = texelsPerUnit;
   layout.width = std::max(layout.width, 1);
   layout.height = std::max(layout.height, 1);

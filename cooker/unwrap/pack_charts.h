@@ -1,16 +1,15 @@
 // Charts into one texel layout (docs/bake.md "Unwrap"). Each chart is turned to
 // its smallest bounding rectangle (an edge of its convex hull along an axis),
 // scaled to the density and rasterised conservatively (every texel its
-// triangles touch: what cooker/texels will fill). Charts then drop, tallest
-// first, onto a skyline of per-column heights: per quarter turn the place where
-// its top ends lowest (then leftmost), and of the four turns the one that leaves
-// the fewest empty texels under it. A chart's bottom, grown by `padding` texels,
-// rests on the tops of what is below, so
-// charts interlock where their outlines allow and every two charts' texels are
-// at least `padding` empty texels apart. Beyond kProfileChartLimit charts (a
-// mesh of loose triangles) the charts' rectangles are packed instead, by the
-// rectangle skyline (cooker/atlas). Deterministic: ties break on position,
-// then on chart order.
+// triangles touch: what cooker/texels will fill). Charts then go, largest
+// first, into a strip by the raster packer (cooker/atlas/raster_packer.h): of
+// the four quarter turns the one whose top ends lowest, at the lowest place
+// (then leftmost) where its texels are more than `padding` texels from every
+// texel placed before — into other charts' holes and concavities, so every two
+// charts' texels are at least `padding` empty texels apart. Beyond
+// kProfileChartLimit charts (a mesh of loose triangles) the charts' rectangles
+// are packed instead, by the rectangle skyline (cooker/atlas). Deterministic:
+// ties break on position, then on chart order.
 #pragma once
 
 #include <cstdint>
@@ -44,9 +43,10 @@ struct ChartLayout {
   bool profiles = true;           // false: rectangles (more than kProfileChartLimit charts)
 };
 
-// `square`: of the strip widths tried, keep the layout whose longer side is shortest (it
-// will fill a square page alone) instead of the one of least area.
-ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square = false);
+// `square`: of the strip widths tried (`attempts` of them), keep the layout whose longer side
+// is shortest (it will fill a square page alone) instead of the one of least area.
+ChartLayout packCharts(const std::vector<ChartShape>& charts, double texelsPerUnit, int padding, bool square = false,
+                       int attempts = 3);
 
 // Where UV u of a chart placed as p lands, in texels.
 glm::dvec2 placeUv(const ChartPlacement& p, double texelsPerUnit, const glm::dvec2& u);

@@ -23,6 +23,7 @@ struct UnwrapOptions {
   double maxConeAngleDegrees = 80; // a chart's normals lie within this angle of its mean normal
   double maxChartStretch = 1.05;   // a chart flattened with more L2 stretch is split (narrower cone)
   int threads = 0;                 // 0 = all cores; the result does not depend on it
+  int packAttempts = 3;            // strip widths the chart packer tries (cooker/unwrap/pack_charts.h)
 };
 
 struct UnwrapStats {

@@ -145,10 +145,10 @@ Result<ChartLayout> layoutCharts(const MeshCharts& mc, const UnwrapOptions& o, c
   if (!(o.texelsPerUnit > 0.0) || !std::isfinite(o.texelsPerUnit))
     return makeError(label + ": unwrap: texels per unit must be positive, got " + std::to_string(o.texelsPerUnit));
   double density = o.texelsPerUnit;
-  ChartLayout layout = packCharts(mc.shapes, density, o.padding);
+  ChartLayout layout = packCharts(mc.shapes, density, o.padding, false, o.packAttempts);
   for (int attempt = 0; attempt < 8 && std::max(layout.width, layout.height) > o.maxLayoutSize; ++attempt) {
     density *= 0.97 * double(o.maxLayoutSize) / double(std::max(layout.width, layout.height));
-    layout = packCharts(mc.shapes, density, o.padding);
+    layout = packCharts(mc.shapes, density, o.padding, false, o.packAttempts);
   }
   if (std::max(layout.width, layout.height) > o.maxLayoutSize)
     return makeError(label + ": unwrap: " + std::to_string(mc.shapes.size()) + " charts do not fit a " +

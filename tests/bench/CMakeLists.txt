@@ -17,6 +17,6 @@ target_include_directories(bench_bright_room PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 
 # Automatic lightmap UVs: time, charts, stretch and occupancy on FlightHelmet and a 1M-triangle terrain.
 glim_add_executable(bench_unwrap bench_unwrap.cpp)
-target_link_libraries(bench_unwrap PRIVATE glim_unwrap glim_atlas glim_import)
+target_link_libraries(bench_unwrap PRIVATE glim_plan glim_unwrap glim_atlas glim_texels glim_import)
 target_include_directories(bench_unwrap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unwrap)
 target_compile_definitions(bench_unwrap PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")

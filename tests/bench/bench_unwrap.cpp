@@ -1,14 +1,19 @@
 // Automatic lightmap UVs (cooker/unwrap) on FlightHelmet (../shared/assets/khronos,
 // no TEXCOORD_1, 94,722 triangles) and on a generated 1M-triangle terrain: time, charts,
-// L2/L∞ stretch (Sander et al. 2001), occupancy of the charts' layouts and of the atlas.
+// L2/L∞ stretch (Sander et al. 2001), and the lightmap atlas's occupancy.
 //
-// build/bin/bench_unwrap [--threads T] [--texels-per-meter X] [--terrain N] [--cone DEGREES] [--max-chart-stretch S] [--skip-helmet] [--skip-terrain]
+// build/bin/bench_unwrap [--threads T] [--texels-per-meter X] [--lightmap-budget TEXELS] [--target ios|mac|pc]
+//                        [--terrain N] [--cone DEGREES] [--max-chart-stretch S] [--skip-helmet] [--skip-terrain]
+// (--cone and --max-chart-stretch apply to the terrain; FlightHelmet keeps the bake's defaults)
 //
-// Occupancy: "charts" = the charts' own area in texels / the layouts' texels; "touched
-// texels" = the texels the charts touch (their conservative raster: what the texel
-// stage fills) / the layouts' texels; "rects" = the charts' rectangles / the layouts' texels; "atlas"
-// = the charts' area / the atlas pages' texels after packAtlas (every instance's layout
-// placed with the atlas's own padding). Peak memory is the process's maximum resident set.
+// FlightHelmet goes through the bake's own path (cooker/plan prepareLightmaps: the meshes'
+// charts packed into one shared layout, the atlas's page sized to it) twice: at
+// --texels-per-meter (default 512) and at the target's default lightmap budget (or
+// --lightmap-budget). Occupancy = the texel stage's valid texels (covered + conservative,
+// rasterizeTexels, before the back-face test) / the atlas pages' texels; "chart area" = the
+// charts' own area in texels / the pages' texels. The terrain: charts of one mesh packed into
+// its own layout at 8 texels/m ("occupancy charts" = chart area / layout, "touched texels" =
+// the texels the charts touch / layout). Peak memory is the process's maximum resident set.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -19,7 +24,11 @@
 #include <string>
 
 #include "cooker/atlas/atlas.h"
+#include "cooker/atlas/count_texels.h"
 #include "cooker/import/import.h"
+#include "cooker/pack/target_profile.h"
+#include "cooker/plan/lightmap_policy.h"
+#include "cooker/texels/texels.h"
 #include "cooker/unwrap/unwrap.h"
 #include "unwrap_test_meshes.h"
 
@@ -70,6 +79,8 @@ void print(const char* name, const Totals& t, double seconds, double atlasOccupa
 
 int main(int argc, char** argv) {
   int threads = 2, terrain = 708;
+  double budget = 0.0;
+  glim::format::Target target = glim::format::Target::Pc;
   double texelsPerMeter = 512.0, cone = UnwrapOptions{}.maxConeAngleDegrees, stretch = UnwrapOptions{}.maxChartStretch;
   bool helmet = true, generated = true;
   for (int i = 1; i < argc; ++i) {
@@ -77,16 +88,27 @@ int main(int argc, char** argv) {
     if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (a == "--texels-per-meter" && i + 1 < argc) texelsPerMeter = std::atof(argv[++i]);
     else if (a == "--terrain" && i + 1 < argc) terrain = std::atoi(argv[++i]);
+    else if (a == "--lightmap-budget" && i + 1 < argc) budget = std::atof(argv[++i]);
+    else if (a == "--target" && i + 1 < argc) {
+      auto t = glim::pack::parseTarget(argv[++i]);
+      if (!t) {
+        std::fprintf(stderr, "--target: ios, mac or pc\n");
+        return 1;
+      }
+      target = *t;
+    }
     else if (a == "--cone" && i + 1 < argc) cone = std::atof(argv[++i]);
     else if (a == "--max-chart-stretch" && i + 1 < argc) stretch = std::atof(argv[++i]);
     else if (a == "--skip-helmet") helmet = false;
     else if (a == "--skip-terrain") generated = false;
     else {
-      std::fprintf(stderr, "usage: bench_unwrap [--threads T] [--texels-per-meter X] [--terrain N] [--cone DEGREES] [--max-chart-stretch S] [--skip-helmet] [--skip-terrain]\n");
+      std::fprintf(stderr, "usage: bench_unwrap [--threads T] [--texels-per-meter X] [--lightmap-budget TEXELS] [--target ios|mac|pc] [--terrain N] [--cone DEGREES] [--max-chart-stretch S] [--skip-helmet] [--skip-terrain]\n");
       return 1;
     }
   }
-  std::printf("threads %d, %g texels/m\n", threads, texelsPerMeter);
+  std::printf("threads %d, %g texels/m, lightmap budget %s, target %s\n", threads, texelsPerMeter,
+              budget > 0.0 ? std::to_string(std::llround(budget)).c_str() : "the target's default",
+              glim::format::targetName(target));
   if (helmet) {
     const std::string path = std::string(GLIM_SHARED_DIR) + "/assets/khronos/FlightHelmet/glTF/FlightHelmet.gltf";
     if (!std::filesystem::exists(path)) {
@@ -94,58 +116,61 @@ int main(int argc, char** argv) {
     } else {
       ImportOptions io;
       io.loadImages = false;
-      auto scene = importScene(path, io);
-      if (!scene) {
-        std::fprintf(stderr, "%s\n", scene.message().c_str());
+      auto imported = importScene(path, io);
+      if (!imported) {
+        std::fprintf(stderr, "%s\n", imported.message().c_str());
         return 2;
       }
-      const auto start = std::chrono::steady_clock::now();
-      Totals t;
-      for (size_t m = 0; m < scene->meshes.size(); ++m) {
-        // The layout density of the mesh's smallest instance, as prepareLightmaps does.
-        double scale = -1.0;
-        for (const Instance& inst : scene->instances)
-          if (inst.mesh == int(m)) {
-            const glm::mat3 l(inst.transform);
-            const double s = std::cbrt(std::fabs(double(glm::determinant(l))));
-            scale = scale < 0.0 ? s : std::min(scale, s);
-          }
-        if (scale < 0.0) continue;
-        UnwrapOptions o;
-        o.texelsPerUnit = texelsPerMeter * scale;
-        o.maxConeAngleDegrees = cone;
-    o.maxChartStretch = stretch;
-        o.maxChartStretch = stretch;
-        o.threads = threads;
-        auto s = unwrapMesh(scene->meshes[m], o, "mesh " + std::to_string(m));
-        if (!s) {
-          std::fprintf(stderr, "%s\n", s.message().c_str());
+      // The bake's own path (prepareLightmaps): at the given density, and at the target's
+      // default lightmap budget (or --lightmap-budget).
+      for (int run = 0; run < 2; ++run) {
+        Scene scene = *imported;
+        BakeOptions bo;
+        bo.threads = threads;
+        bo.pack.target = target;
+        if (run == 0) bo.texelsPerMeter = float(texelsPerMeter);
+        else bo.lightmapBudget = budget;
+        const auto start = std::chrono::steady_clock::now();
+        auto prepared = prepareLightmaps(scene, bo);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!prepared) {
+          std::fprintf(stderr, "%s\n", prepared.message().c_str());
           return 2;
         }
-        double area = 0.0;
-        for (const Primitive& p : scene->meshes[m].primitives)
-          for (size_t i = 0; i + 2 < p.indices.size(); i += 3)
-            area += 0.5 * glm::length(glm::cross(p.positions[p.indices[i + 1]] - p.positions[p.indices[i]],
-                                                 p.positions[p.indices[i + 2]] - p.positions[p.indices[i]]));
-        add(t, *s, area);
-        std::printf("  mesh %zu %-20s %6zu tris %5d charts %4d×%-4d L2 %.4f occupancy %.1f %% %.2f s\n", m,
-                    scene->meshes[m].name.c_str(), s->triangles, s->charts, s->width, s->height, s->l2Stretch,
-                    100.0 * s->occupancy, s->seconds);
+        Totals t;
+        for (const UnwrappedMesh& u : prepared->unwrapped) {
+          double area = 0.0;
+          for (const Primitive& p : scene.meshes[size_t(u.mesh)].primitives)
+            for (size_t i = 0; i + 2 < p.indices.size(); i += 3)
+              area += 0.5 * glm::length(glm::cross(p.positions[p.indices[i + 1]] - p.positions[p.indices[i]],
+                                                   p.positions[p.indices[i + 2]] - p.positions[p.indices[i]]));
+          add(t, u.stats, area);
+          if (run == 0)
+            std::printf("  mesh %d %-20s %6zu tris %5d charts  L2 %.4f\n", u.mesh, scene.meshes[size_t(u.mesh)].name.c_str(),
+                        u.stats.triangles, u.stats.charts, u.stats.l2Stretch);
+        }
+        AtlasOptions ao;
+        ao.texelsPerMeter = prepared->density.texelsPerMeter;
+        ao.maxPageSize = int(glim::pack::targetProfile(target).maxLightmapPage);
+        auto atlas = packAtlas(scene, ao);
+        if (!atlas) {
+          std::fprintf(stderr, "%s\n", atlas.message().c_str());
+          return 2;
+        }
+        // The texel stage's own count (covered + conservative), against the predictor's.
+        const size_t predicted = countAtlasTexels(scene, *atlas);
+        const TexelStats ts = rasterizeTexels(scene, *atlas).stats();
+        const double pageTexels = double(atlas->pageCount) * atlas->pageSize * atlas->pageSize;
+        // Layout figures: the shared layout counts once.
+        const UnwrapStats& any = prepared->unwrapped.empty() ? UnwrapStats{} : prepared->unwrapped[0].stats;
+        std::printf("FlightHelmet at %s: %.1f texels/m, %d charts, layout %d×%d, L2 %.4f, Linf %.3f; atlas %d page(s) of %d², "
+                    "%zu valid texels (predicted %zu): occupancy %.1f %% (chart area %.1f %%); %.2f s (prepareLightmaps, "
+                    "%d densities); peak %.0f MiB\n",
+                    run == 0 ? "--texels-per-meter" : "the lightmap budget", double(prepared->density.texelsPerMeter), t.charts,
+                    any.width, any.height, std::sqrt(t.l2Weighted / std::max(t.weight, 1e-30)), t.lInf, atlas->pageCount,
+                    atlas->pageSize, ts.valid(), predicted, 100.0 * double(ts.valid()) / pageTexels,
+                    100.0 * t.chartTexels / pageTexels, seconds, prepared->density.steps, peakMiB());
       }
-      for (Instance& inst : scene->instances) inst.lightmapped = !inst.dynamic;
-      AtlasOptions ao;
-      ao.texelsPerMeter = float(texelsPerMeter);
-      ao.maxPageSize = 4096;
-      auto atlas = packAtlas(*scene, ao);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (!atlas) {
-        std::fprintf(stderr, "%s\n", atlas.message().c_str());
-        return 2;
-      }
-      const double pages = double(atlas->pageCount) * atlas->pageSize * atlas->pageSize;
-      print("FlightHelmet", t, seconds, t.chartTexels / pages);
-      std::printf("  atlas: %d page(s) of %d², instance rectangles %.1f %%\n", atlas->pageCount, atlas->pageSize,
-                  100.0 * atlas->occupancy);
     }
   }
   if (generated) {
