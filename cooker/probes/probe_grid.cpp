@@ -91,11 +91,13 @@ float autoProbeSpacing(const Bounds& b, size_t budget, float minSpacing) {
     const double mid = 0.5 * (lo + hi);
     (probes(mid) <= double(budget) ? hi : lo) = mid;
   }
-  // Rounded up to 3 significant digits (a spacing a person can read), still within the budget.
+  // Rounded up to 3 significant digits (a spacing a person can read), then to a float that
+  // is still within the budget.
   const double step = std::pow(10.0, std::floor(std::log10(hi)) - 2.0);
-  double s = std::ceil(hi / step - 1e-9) * step;
-  if (probes(s) > double(budget)) s = hi;
-  return float(s);
+  float s = float(std::ceil(hi / step) * step);
+  if (probes(double(s)) > double(budget)) s = float(hi);
+  while (probes(double(s)) > double(budget)) s = std::nextafter(s, INFINITY);
+  return s;
 }
 
 Result<ProbePlacement> placeProbeGrids(const Scene& scene, const ProbePlacementOptions& options) {

@@ -3,3 +3,11 @@ target_link_libraries(test_plan PRIVATE glim_plan glim_bake glim_import glim_pac
 if(TARGET glimcook)
   add_dependencies(test_plan glimcook)  # the CLI tests run it
 endif()
+
+# The lightmap density from a budget: the same budget for a 2 m room and the sample courtyard,
+# the targets' defaults, forced densities, the policy at the chosen density, FlightHelmet's occupancy.
+glim_add_test(test_lightmap_budget lightmap_budget_test.cpp)
+target_link_libraries(test_lightmap_budget PRIVATE glim_plan glim_atlas glim_texels glim_capture glim_radiosity glim_import glim_pack)
+if(TARGET glim-make-sample)
+  add_dependencies(test_lightmap_budget glim-make-sample)  # it generates the courtyard
+endif()

@@ -1,5 +1,6 @@
 // Probe placement and bake against analytic answers: grid rules, open sky over a
-// plane, a probe inside a closed box, the sun test, determinism, probes.csv.
+// plane, a probe inside a closed box and its push-out, the default spacing, a small closed
+// room's probes, the sun test, determinism, probes.csv.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -194,6 +195,7 @@ TEST(ProbeBake, ProbeInsideAClosedBoxIsInvalid) {
     ASSERT_TRUE(capture);
     ProbeBakeOptions po;
     po.cubeResolution = 8;
+    po.maxPushOut = 0.0f;  // where they are: the validity test alone
     auto bake = bakeProbes(s, *capture, skyOnly(s), {}, po);
     ASSERT_TRUE(bake.ok()) << bake.message();
     const BakedProbeGrid& g = bake->grids[0];
@@ -201,6 +203,7 @@ TEST(ProbeBake, ProbeInsideAClosedBoxIsInvalid) {
     const std::vector<uint8_t> want = doubleSided ? std::vector<uint8_t>{1, 1, 1, 1, 1}
                                                   : std::vector<uint8_t>{0, 0, 1, 1, 1};
     EXPECT_EQ(g.valid, want) << "double-sided " << doubleSided;
+    EXPECT_EQ(bake->movedProbes, 0u);
     if (!doubleSided) {
       EXPECT_EQ(bake->invalidProbes, 2u);
       EXPECT_NEAR(g.backFaceShare[0], 1.0f, 1e-4f);
@@ -213,6 +216,126 @@ TEST(ProbeBake, ProbeInsideAClosedBoxIsInvalid) {
       EXPECT_EQ(enc.probes[0].shLuma[0], enc.probes[2].shLuma[0]);
       EXPECT_TRUE(glim::math::probeValid(enc.probes[2]));
     }
+  }
+}
+
+TEST(ProbeBake, ProbesInsideGeometryArePushedOutBeforeTheyAreDeclaredInvalid) {
+  // The same solid box, probes 1 m apart: x = -0.5 and 0.5 lie half a metre inside it. The
+  // push-out reaches 0.3, 0.6, 0.9 of the spacing: 0.6 m along -x / +x leaves the box.
+  Scene s;
+  const int m = addMaterial(s, glm::vec3(0.5f));
+  addBox(s, glm::vec3(-1.0f), glm::vec3(1.0f), /*inward=*/false, m);
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(1.0f);
+  s.probeVolumes.push_back({glm::vec3(-0.5f, 0.0f, 0.0f), glm::vec3(3.5f, 0.0f, 0.0f), 1.0f});
+  auto capture = captureOf(s);
+  ASSERT_TRUE(capture);
+  ProbeBakeOptions po;
+  po.cubeResolution = 8;
+  auto bake = bakeProbes(s, *capture, skyOnly(s), {}, po);
+  ASSERT_TRUE(bake.ok()) << bake.message();
+  const BakedProbeGrid& g = bake->grids[0];
+  EXPECT_EQ(g.valid, (std::vector<uint8_t>{1, 1, 1, 1, 1}));
+  EXPECT_EQ(bake->movedProbes, 2u);
+  EXPECT_EQ(bake->invalidProbes, 0u);
+  EXPECT_NEAR(g.offset[0].x, -0.6f, 1e-5f) << "straight out of the nearest face";
+  EXPECT_NEAR(g.offset[1].x, 0.6f, 1e-5f);
+  EXPECT_EQ(g.offset[2], glm::vec3(0.0f)) << "valid probes stay where they are";
+  EXPECT_LE(g.backFaceShare[0], po.maxBackFaceShare);
+  // Captured outside the box: they see the sky over half the sphere, like their neighbours.
+  EXPECT_GT(g.sh[0].c[0].x, 0.3f * g.sh[4].c[0].x);
+  bool noted = false;
+  for (const std::string& n : bake->notes) noted |= n.find("2 of 5 pushed out of geometry") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(ProbeGrid, DefaultSpacingComesFromTheContentsSizeAndTheBudget) {
+  Bounds room;
+  room.extend(glm::vec3(0.0f));
+  room.extend(glm::vec3(2.0f));
+  // floor(2/s) + 2 probes per axis: at most 8 for 512 probes, s just above 2/6 ...
+  const float s = autoProbeSpacing(room, 512, 0.25f);
+  EXPECT_GT(s, 2.0f / 7.0f);
+  EXPECT_LT(s, 2.0f / 6.0f);
+  const glm::vec3 margin(s * 0.5f);
+  const ProbeGridLayout g = layoutProbeGrid(room.min - margin, room.max + margin, s, 262144);
+  EXPECT_EQ(g.counts, glm::ivec3(8)) << "the budget, exactly (8³ = 512)";
+  // ... and never below the minimum: 10³ probes at 0.25 m for a budget of 4096.
+  EXPECT_EQ(autoProbeSpacing(room, 4096, 0.25f), 0.25f);
+  // A 40 m courtyard 8 m high: the smallest spacing within 4096 probes.
+  Bounds court;
+  court.extend(glm::vec3(-20.0f, 0.0f, -20.0f));
+  court.extend(glm::vec3(20.0f, 8.0f, 20.0f));
+  const float c = autoProbeSpacing(court, 4096, 0.25f);
+  auto count = [&](float sp) {
+    const glm::vec3 mg(sp * 0.5f);
+    return layoutProbeGrid(court.min - mg, court.max + mg, sp, 262144).probeCount();
+  };
+  EXPECT_LE(count(c), 4096u);
+  EXPECT_GT(count(c * 0.98f), 4096u) << "not much coarser than it needs to be: " << c;
+  // Through placeProbeGrids: defaultSpacing 0 asks for it.
+  Scene sc;
+  addBox(sc, glm::vec3(0.0f), glm::vec3(2.0f), false, addMaterial(sc, glm::vec3(0.5f)));
+  sc.instances.back().lightmapped = false;
+  ProbePlacementOptions o;
+  o.defaultSpacing = 0.0f;
+  auto p = placeProbeGrids(sc, o);
+  ASSERT_TRUE(p.ok()) << p.message();
+  ASSERT_EQ(p->grids.size(), 1u);
+  EXPECT_FLOAT_EQ(p->grids[0].spacing.x, 0.25f);
+  EXPECT_EQ(p->grids[0].probeCount(), 1000u);
+  o.probeBudget = 27;
+  p = placeProbeGrids(sc, o);
+  ASSERT_TRUE(p.ok());
+  EXPECT_LE(p->grids[0].probeCount(), 27u);
+}
+
+TEST(ProbeBake, ASmallClosedRoomGetsValidProbes) {
+  // A closed 2 m room (walls, floor and ceiling facing in, lightmapped) with three probe-lit
+  // objects standing on its floor: the default volume around them, spaced by their size.
+  Scene s;
+  const int m = addMaterial(s, glm::vec3(0.7f));
+  addBox(s, glm::vec3(0.0f), glm::vec3(2.0f), /*inward=*/true, m);
+  const glm::vec3 lo[3] = {{0.2f, 0.0f, 0.2f}, {1.3f, 0.0f, 0.3f}, {0.5f, 0.0f, 1.4f}};
+  const glm::vec3 hi[3] = {{0.7f, 0.6f, 0.7f}, {1.8f, 0.4f, 0.7f}, {0.9f, 1.2f, 1.8f}};
+  for (int k = 0; k < 3; ++k) {
+    addBox(s, lo[k], hi[k], /*inward=*/false, m);
+    s.instances.back().lightmapped = false;  // probe-lit
+  }
+  PunctualLight lamp;
+  lamp.type = PunctualType::Point;
+  lamp.position = glm::vec3(1.0f, 1.9f, 1.0f);
+  s.lights.push_back(lamp);
+  auto capture = captureOf(s);
+  ASSERT_TRUE(capture);
+  ProbeBakeOptions po;
+  po.cubeResolution = 4;
+  po.placement.defaultSpacing = 0.0f;  // the bake's default: from the content's size
+  RadianceFn grey = [](const SurfaceHit& hit, const glm::vec3&) {
+    return hit.kind == SurfaceHit::Kind::Mesh ? glm::vec3(0.5f) : glm::vec3(0.0f);
+  };
+  auto bake = bakeProbes(s, *capture, grey, {}, po);
+  ASSERT_TRUE(bake.ok()) << bake.message();
+  ASSERT_EQ(bake->grids.size(), 1u);
+  const BakedProbeGrid& g = bake->grids[0];
+  EXPECT_LT(g.layout.spacing.x, 0.5f);
+  EXPECT_GE(g.layout.probeCount(), 64u);
+  const size_t valid = bake->probes - bake->invalidProbes;
+  EXPECT_GE(double(valid), 0.9 * double(bake->probes))
+      << valid << " of " << bake->probes << " valid, " << bake->movedProbes << " pushed out";
+  // Without the push-out the layer under the floor and the probes inside the objects are lost.
+  po.maxPushOut = 0.0f;
+  auto stay = bakeProbes(s, *capture, grey, {}, po);
+  ASSERT_TRUE(stay.ok());
+  EXPECT_GT(stay->invalidProbes, bake->invalidProbes);
+  std::printf("closed 2 m room: %zu probes at %.3g m, %zu valid (%zu pushed out); without the push-out %zu valid\n",
+              bake->probes, double(g.layout.spacing.x), valid, bake->movedProbes, stay->probes - stay->invalidProbes);
+  // Every moved probe was captured inside the room.
+  for (size_t i = 0; i < g.layout.probeCount(); ++i) {
+    const glm::vec3 at = g.layout.position(i) + g.offset[i];
+    if (!g.valid[i]) continue;
+    EXPECT_TRUE(at.x > 0.0f && at.y > 0.0f && at.z > 0.0f && at.x < 2.0f && at.y < 2.0f && at.z < 2.0f)
+        << "probe " << i << " at " << at.x << ", " << at.y << ", " << at.z;
   }
 }
 
@@ -269,12 +392,14 @@ TEST(ProbeBake, BitIdenticalWhateverTheThreadCount) {
   auto two = bakeProbes(s, *capture, skyOnly(s), {}, po);
   ASSERT_TRUE(one.ok() && two.ok());
   ASSERT_EQ(one->probes, 192u);
-  EXPECT_GT(one->invalidProbes, 0u);  // the box swallows some
+  EXPECT_GT(one->movedProbes, 0u);  // the box swallows some; they are pushed out of it
+  EXPECT_EQ(one->movedProbes, two->movedProbes);
   EXPECT_GT(one->shadowedProbes, 0u);
   const BakedProbeGrid &a = one->grids[0], &b = two->grids[0];
   EXPECT_EQ(a.valid, b.valid);
   EXPECT_EQ(a.shadow, b.shadow);
   EXPECT_EQ(a.backFaceShare, b.backFaceShare);
+  EXPECT_EQ(a.offset, b.offset);
   ASSERT_EQ(a.sh.size(), b.sh.size());
   EXPECT_EQ(0, std::memcmp(a.sh.data(), b.sh.data(), a.sh.size() * sizeof(a.sh[0])));
   EXPECT_EQ(makeProbeGrids(*one), makeProbeGrids(*two));
