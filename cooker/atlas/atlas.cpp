@@ -197,20 +197,17 @@ Result<AtlasLayout> packAtlas(const Scene& scene, const AtlasOptions& options) {
     return outer[a].width > outer[b].width;
   });
 
-  // One page sized to the content: the smallest side (a multiple of 4, at least 16) that
-  // holds every rectangle, found among sizes 3 % apart from the area's square root; else as
-  // many full-size pages as needed.
+  // One page sized to the content: the smallest side, a multiple of 4 (at least 16), that
+  // holds every rectangle — doubling steps up from the area's square root, then bisection;
+  // else as many full-size pages as needed.
   std::vector<Placement> placed;
   int pages = -1, size = options.maxPageSize;
   {
     auto roundUp = [&](double v) { return std::min(options.maxPageSize, std::max(16, 4 * int(std::ceil(v / 4.0 - 1e-9)))); };
-    const double lower = std::max(std::sqrt(double(totalArea)), double(longest));
+    const int lower = roundUp(std::max(std::sqrt(double(totalArea)), double(longest)));
     std::vector<int> sizes;
-    for (double v = lower;; v *= 1.03) {
-      const int s = roundUp(v);
-      if (sizes.empty() || s != sizes.back()) sizes.push_back(s);
-      if (s >= options.maxPageSize) break;
-    }
+    for (int v = lower; v < options.maxPageSize; v += 4) sizes.push_back(v);
+    sizes.push_back(options.maxPageSize);
     auto fits = [&](size_t k, std::vector<Placement>& out) {
       int used = -1;
       out = packPages(outer, order, sizes[k], 1, used);

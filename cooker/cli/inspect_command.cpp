@@ -77,6 +77,12 @@ void printJson(const cook::Scene& s, const Summary& r, const std::vector<std::st
               r.point, r.spot, s.shapeLights.size());
   std::printf("  \"sky\": %s,\n", jsonString(skyName(s.sky.type)).c_str());
   if (s.texelsPerMeter) std::printf("  \"texelsPerMeter\": %g,\n", double(*s.texelsPerMeter));
+  if (s.lightmapDensity) {
+    const cook::LightmapDensity& d = *s.lightmapDensity;
+    std::printf("  \"lightmapDensity\": {\"texelsPerMeter\": %g, \"source\": %s, \"budget\": %.0f, \"texels\": %zu, "
+                "\"pages\": %d, \"pageSize\": %d, \"occupancy\": %.4f},\n",
+                double(d.texelsPerMeter), jsonString(d.source).c_str(), d.budget, d.texels, d.pages, d.pageSize, d.occupancy);
+  }
   std::printf("  \"probeVolumes\": %zu,\n  \"cameras\": [", s.probeVolumes.size());
   for (size_t i = 0; i < s.cameras.size(); ++i) std::printf("%s%s", i ? ", " : "", jsonString(s.cameras[i].name).c_str());
   std::printf("],\n  \"draco\": %s,\n  \"dracoPrimitives\": %zu,\n", r.draco ? "true" : "false", r.draco);
@@ -117,6 +123,7 @@ void printText(const cook::Scene& s, const Summary& r, const std::vector<std::st
               s.shapeLights.size());
   std::printf("  sky          %s\n", skyName(s.sky.type));
   if (s.texelsPerMeter) std::printf("  texels/m     %g\n", double(*s.texelsPerMeter));
+  if (s.lightmapDensity) std::printf("  lightmap     %s\n", cook::describeDensity(*s.lightmapDensity).c_str());
   std::printf("  probes       %zu volumes\n", s.probeVolumes.size());
   std::printf("  cameras      %zu", s.cameras.size());
   for (const auto& c : s.cameras) std::printf(" '%s'", c.name.c_str());

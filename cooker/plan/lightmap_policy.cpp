@@ -54,6 +54,12 @@ std::string meshLabel(const Scene& scene, size_t m) {
   return sceneName(scene) + ": mesh " + std::to_string(m) + (n.empty() ? "" : " '" + n + "'");
 }
 
+// A searched density, to 4 significant digits: what the reasons and the plan print.
+double roundDensity(double t) {
+  const double step = std::pow(10.0, std::floor(std::log10(t)) - 3.0);
+  return double(float(std::round(t / step) * step));
+}
+
 // sqrt(world area / object area): the instance's linear scale, as the atlas measures it.
 double linearScale(const Scene& scene, const Instance& inst) {
   const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
@@ -365,7 +371,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
     for (size_t i = 0; i < scene.instances.size(); ++i)
       if (base[i] != Choice::Probes && !scene.instances[i].texelsPerMeter) area += extent[i].area;
     const double B = density.budget;
-    T = area > 0.0 ? std::clamp(std::sqrt(B / area), 1e-3, 1e4) : 4.0;
+    T = area > 0.0 ? roundDensity(std::clamp(std::sqrt(B / area), 1e-3, 1e4)) : 4.0;
     double lo = 0.0, hi = 0.0, bestT = 0.0;     // lo: largest T within budget; hi: smallest above
     size_t bestTexels = 0;
     double prevT = 0.0, prevTexels = 0.0;
@@ -393,7 +399,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
       double next = c > 0.0 ? T * std::pow(0.985 * B / c, 1.0 / k) : T * 4.0;
       if (lo > 0.0 && next <= lo) next = hi > 0.0 ? std::sqrt(lo * hi) : lo * 1.05;
       if (hi > 0.0 && next >= hi) next = lo > 0.0 ? std::sqrt(lo * hi) : hi * 0.9;
-      T = std::clamp(next, 1e-3, 1e4);
+      T = roundDensity(std::clamp(next, 1e-3, 1e4));
     }
     if (bestT > 0.0) {
       T = bestT;
@@ -412,7 +418,7 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
   Result<Trial> finalTrial = evaluate(T, true, 3);
   if (!finalTrial) return finalTrial.error();
   for (int fix = 0; fix < 4 && density.budget > 0.0 && double(finalTrial->texels) > density.budget; ++fix) {
-    T *= std::min(0.999, std::sqrt(density.budget / double(finalTrial->texels)));
+    T = roundDensity(T * std::min(0.999, std::sqrt(density.budget / double(finalTrial->texels))));
     out.unwrapped.clear();
     finalTrial = evaluate(T, true, 3);
     if (!finalTrial) return finalTrial.error();
