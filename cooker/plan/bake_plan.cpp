@@ -169,6 +169,13 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
 Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   const std::string name = sceneName(scene);
   if (Status st = validateBakeOptions(options); !st) return makeError(name + ": " + st.message());
+  if (options.lightmapBudget > 0.0 && !(scene.lightmapDensity && scene.lightmapDensity->budget == options.lightmapBudget))
+    return makeError(name + ": --lightmap-budget " + std::to_string(std::llround(options.lightmapBudget)) +
+                     ": the density for a budget is searched by prepareLightmaps (cooker/plan/lightmap_policy.h), "
+                     "which this scene has not been through with it" +
+                     (scene.lightmapDensity && scene.lightmapDensity->budget > 0.0
+                          ? " (it was prepared for " + std::to_string(std::llround(scene.lightmapDensity->budget)) + ")"
+                          : std::string()));
   BakePlan plan;
   plan.settings = resolveSettings(options, &scene);
   plan.sky = scene.sky.source;

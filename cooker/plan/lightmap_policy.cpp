@@ -129,6 +129,7 @@ struct Trial {
   std::vector<uint8_t> lightmapped;          // per instance, before the UVs (the policy's choice)
   std::vector<std::optional<Mesh>> meshes;   // per mesh: with generated UVs at this density
   std::vector<std::string> layoutWarnings;
+  std::vector<std::string> layoutErrors;     // per mesh: why its layout failed at this density
   AtlasLayout atlas;
   size_t texels = 0;
   int sharedMeshes = 0;                      // meshes whose charts share one layout
@@ -282,12 +283,15 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
   Scene trialScene;
   trialScene.sourcePath = scene.sourcePath;
   trialScene.instances = scene.instances;
-  trialScene.meshes = scene.meshes;
+  trialScene.meshes.resize(scene.meshes.size());  // those with generated UVs: set per density below
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    if (!charts[m]) trialScene.meshes[m] = scene.meshes[m];
   auto evaluate = [&](double T, bool keepMeshes, int attempts) -> Result<Trial> {
     Trial t;
     t.texelsPerMeter = T;
     t.lightmapped.assign(scene.instances.size(), 0);
     t.meshes.resize(scene.meshes.size());
+    t.layoutErrors.resize(scene.meshes.size());
     std::vector<double> layoutDensity(scene.meshes.size(), -1.0);
     std::vector<int> users(scene.meshes.size(), 0);
     for (size_t i = 0; i < scene.instances.size(); ++i) {
@@ -335,16 +339,22 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
         uo.maxLayoutSize = maxLayout;
         uo.packAttempts = attempts;
         auto layout = layoutCharts(*charts[m], uo, meshLabel(scene, m), warnings);
-        if (!layout) return layout.error();
+        if (!layout) {  // its instances go to the probes at this density
+          t.layoutErrors[m] = layout.message();
+          continue;
+        }
         Mesh mesh = scene.meshes[m];
         UnwrapStats st = applyCharts(mesh, *charts[m], layout->charts, layout->texelsPerUnit, layout->width, layout->height);
         if (keepMeshes) out.unwrapped.push_back({int(m), reasonOf[m], std::move(st)});
         t.meshes[m] = std::move(mesh);
       }
     t.layoutWarnings = warnings;
-    for (size_t m = 0; m < scene.meshes.size(); ++m) trialScene.meshes[m] = t.meshes[m] ? *t.meshes[m] : scene.meshes[m];
-    for (size_t i = 0; i < scene.instances.size(); ++i)
-      trialScene.instances[i].lightmapped = t.lightmapped[i] && hasUv[size_t(scene.instances[i].mesh)];
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+      if (charts[m]) trialScene.meshes[m] = t.meshes[m] ? *t.meshes[m] : scene.meshes[m];
+    for (size_t i = 0; i < scene.instances.size(); ++i) {
+      const size_t m = size_t(scene.instances[i].mesh);
+      trialScene.instances[i].lightmapped = t.lightmapped[i] && hasUv[m] && t.layoutErrors[m].empty();
+    }
     bool any = false;
     for (const Instance& inst : trialScene.instances) any |= inst.lightmapped;
     if (any) {
@@ -438,6 +448,11 @@ Result<LightmapPreparation> prepareLightmaps(Scene& scene, const BakeOptions& op
     for (size_t i = 0; i < scene.instances.size(); ++i) used |= chosen.lightmapped[i] && size_t(scene.instances[i].mesh) == m;
     if (!used) continue;
     for (const std::string& w : uvWarnings[m]) out.warnings.push_back(w);
+    if (!chosen.layoutErrors[m].empty()) {
+      out.warnings.push_back(chosen.layoutErrors[m] + "; lit by the probes");
+      hasUv[m] = false;
+      uvWhy[m] = "lightmap UVs could not be generated (" + chosen.layoutErrors[m] + ")";
+    }
     if (chosen.meshes[m]) {
       scene.meshes[m] = std::move(*chosen.meshes[m]);
       for (const UnwrappedMesh& u : out.unwrapped)

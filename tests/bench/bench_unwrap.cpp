@@ -36,6 +36,13 @@ namespace {
 
 using namespace glim::cook;
 
+// User + system time of the process (every thread), seconds.
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double peakMiB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -131,8 +138,10 @@ int main(int argc, char** argv) {
         if (run == 0) bo.texelsPerMeter = float(texelsPerMeter);
         else bo.lightmapBudget = budget;
         const auto start = std::chrono::steady_clock::now();
+        const double cpuStart = cpuSeconds();
         auto prepared = prepareLightmaps(scene, bo);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double cpu = cpuSeconds() - cpuStart;
         if (!prepared) {
           std::fprintf(stderr, "%s\n", prepared.message().c_str());
           return 2;
@@ -164,12 +173,12 @@ int main(int argc, char** argv) {
         // Layout figures: the shared layout counts once.
         const UnwrapStats& any = prepared->unwrapped.empty() ? UnwrapStats{} : prepared->unwrapped[0].stats;
         std::printf("FlightHelmet at %s: %.1f texels/m, %d charts, layout %d×%d, L2 %.4f, Linf %.3f; atlas %d page(s) of %d², "
-                    "%zu valid texels (predicted %zu): occupancy %.1f %% (chart area %.1f %%); %.2f s (prepareLightmaps, "
-                    "%d densities); peak %.0f MiB\n",
+                    "%zu valid texels (predicted %zu): occupancy %.1f %% (chart area %.1f %%); prepareLightmaps %.2f s wall, "
+                    "%.2f s CPU, %d densities tried; peak %.0f MiB\n",
                     run == 0 ? "--texels-per-meter" : "the lightmap budget", double(prepared->density.texelsPerMeter), t.charts,
                     any.width, any.height, std::sqrt(t.l2Weighted / std::max(t.weight, 1e-30)), t.lInf, atlas->pageCount,
                     atlas->pageSize, ts.valid(), predicted, 100.0 * double(ts.valid()) / pageTexels,
-                    100.0 * t.chartTexels / pageTexels, seconds, prepared->density.steps, peakMiB());
+                    100.0 * t.chartTexels / pageTexels, seconds, cpu, prepared->density.steps, peakMiB());
       }
     }
   }
@@ -182,8 +191,10 @@ int main(int argc, char** argv) {
     o.maxChartStretch = stretch;
     o.threads = threads;
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = cpuSeconds();
     auto s = unwrapMesh(m, o, "terrain");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("  unwrap: %.2f s CPU\n", cpuSeconds() - cpuStart);
     if (!s) {
       std::fprintf(stderr, "%s\n", s.message().c_str());
       return 2;
