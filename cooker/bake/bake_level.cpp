@@ -1,5 +1,7 @@
 #include "cooker/bake/bake_level.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,27 +16,51 @@
 #include "cooker/probes/encode_probes.h"
 #include "cooker/probes/probes_csv.h"
 #include "cooker/report/image_file.h"
+#include "cooker/seams/seam_stitch.h"
 #include "cooker/shadow/distance_field.h"
 #include "cooker/shadow/shadow_map.h"
 #include "cooker/shadow/static_shadow_format.h"
 #include "cooker/texels/texels.h"
+#include "runtime/math/lightmap_codec.h"
 
 namespace glim::cook {
 
 namespace {
+
+// CPU seconds of the process, all threads: on a shared machine, a stage's CPU time says what
+// it costs better than its wall time, which other jobs stretch.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 class StageTimer {
  public:
   explicit StageTimer(BakeReport& r) : report_(r) {}
   void done(const std::string& name) {
     auto now = std::chrono::steady_clock::now();
-    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count()});
+    const double cpu = processCpuSeconds();
+    report_.stages.push_back({name, std::chrono::duration<double>(now - last_).count(), cpu - lastCpu_});
     last_ = now;
+    lastCpu_ = cpu;
+  }
+  // Ends the current stage as `name`, added to an earlier stage of that name if there is one.
+  void doneAgain(const std::string& name) {
+    for (BakeStage& s : report_.stages)
+      if (s.name == name) {
+        auto now = std::chrono::steady_clock::now();
+        s.seconds += std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return;
+      }
+    done(name);
   }
 
  private:
   BakeReport& report_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double lastCpu_ = processCpuSeconds();
 };
 
 std::string fmt(double v) {
@@ -91,6 +117,34 @@ Status dump(const std::string& dir, const LightmapLighting& lighting, const Texe
     if (auto s = writePng(pageDir + "/lightmap1.png", n, n, 4, encoded.pages[pg].image1); !s) return s;
   }
   return {};
+}
+
+std::vector<format::LightmapPage> levelPages(const EncodedLightmap& encoded) {
+  std::vector<format::LightmapPage> pages;
+  for (const EncodedLightmapPage& p : encoded.pages) {
+    format::LightmapPage page;
+    page.width = page.height = uint32_t(p.size);
+    page.image0 = p.image0;
+    page.image1 = p.image1;
+    pages.push_back(std::move(page));
+  }
+  return pages;
+}
+
+// `pages` with the stitched texels put back as baked, encoded as encodeLightmap does.
+std::vector<format::LightmapPage> unstitchedPages(std::vector<format::LightmapPage> pages, const StitchedTexels& original,
+                                                  const TexelSet& texels, float maxLuma) {
+  for (size_t pg = 0; pg < original.size(); ++pg)
+    for (const auto& [i, sh] : original[pg]) {
+      glm::vec3 normal = texels.pages[pg].texels[i].normal;
+      if (normal == glm::vec3(0.0f)) normal = glm::vec3(0.0f, 1.0f, 0.0f);  // dilated padding, as the encoder
+      const math::LightmapTexel8 t = math::encodeLightmapTexel(sh, normal, maxLuma, pages[pg].image1[size_t(i) * 4 + 2]);
+      for (size_t c = 0; c < 4; ++c) {
+        pages[pg].image0[size_t(i) * 4 + c] = t.a[c];
+        pages[pg].image1[size_t(i) * 4 + c] = t.b[c];
+      }
+    }
+  return pages;
 }
 
 }  // namespace
@@ -150,7 +204,7 @@ bool sameAtlas(const AtlasLayout& a, const AtlasLayout& b) {
 }
 
 Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, const BakeOptions& options,
-                                   AtlasLayout atlasIn, BakeDetail* detail) {
+                                   AtlasLayout atlasIn, BakeDetail* detail, const BakeHooks& hooks) {
   const std::string name = sceneName(scene);
   const BakeSettings& st = plan.settings;
   BakedLighting out;
@@ -175,32 +229,40 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                                (plan.on(Effect::StaticShadow) || probes);
   std::unique_ptr<RadianceCapture> capture;
   if (lightmapped || probes) {
-    auto c = makeEmbreeCapture(scene);
+    EmbreeSceneOptions eo;
+    eo.instancing = options.instancing;
+    auto c = makeEmbreeCapture(scene, eo);
     if (!c) return makeError(name + ": " + c.message());
-    capture = std::move(*c);
+    capture = hooks.wrapCapture ? hooks.wrapCapture(std::move(*c), atlas) : std::move(*c);
     timer.done("ray-tracing scene");
   }
   report.cubeResolution = st.cubeResolution;
 
-  std::optional<ShadowMap> shadowMap;
   DistanceFieldOptions dfo;
   dfo.mode = st.staticShadowRays ? DistanceFieldOptions::Mode::Rays : DistanceFieldOptions::Mode::ShadowMap;
   dfo.threads = st.threads;
-  if (shadowMapNeeded) {
-    ShadowMapOptions mo;
-    mo.resolution = st.shadowMapResolution;
-    mo.threads = st.threads;
-    auto map = renderSunShadowMap(scene, mo);
-    if (map) {
-      shadowMap = std::move(*map);
-      report.work.shadowMapTexels = uint64_t(shadowMap->size) * uint64_t(shadowMap->size);
-      timer.done("shadow map");
-    } else {
-      report.notes.push_back("static shadow: skipped, " + map.message());
+  // Rendered where it is first needed: a bake whose radiosity comes from a work directory
+  // (bake_hooks.h) does not render it for the passes.
+  std::optional<ShadowMap> shadowMap;
+  bool shadowMapTried = !shadowMapNeeded;
+  auto sunShadowMap = [&]() -> const ShadowMap* {
+    if (!shadowMapTried) {
+      shadowMapTried = true;
+      ShadowMapOptions mo;
+      mo.resolution = st.shadowMapResolution;
+      mo.threads = st.threads;
+      auto map = renderSunShadowMap(scene, mo);
+      if (map) {
+        shadowMap = std::move(*map);
+        report.work.shadowMapTexels = uint64_t(shadowMap->size) * uint64_t(shadowMap->size);
+        timer.done("shadow map");
+      } else {
+        report.notes.push_back("static shadow: skipped, " + map.message());
+      }
     }
-  } else {
-    report.notes.push_back("static shadow: skipped, " + plan[Effect::StaticShadow].reason);
-  }
+    return shadowMap ? &*shadowMap : nullptr;
+  };
+  if (!shadowMapNeeded) report.notes.push_back("static shadow: skipped, " + plan[Effect::StaticShadow].reason);
 
   LightmapLighting lighting;
   TexelSet texels;
@@ -211,6 +273,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     report.notes.push_back("lightmap: skipped, " + why);
     setMeta("lighting", "not baked: " + why);
   } else {
+    if (hooks.stageStarts) hooks.stageStarts("texels");
     texels = rasterizeTexels(scene, atlas);
     BackFaceOptions bo;
     bo.threads = st.threads;
@@ -236,6 +299,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     ro.interpolationPasses = st.interpolationPasses;
     ro.interpolationThreshold = st.interpolationThreshold;
     ro.oneSidedInterpolation = st.oneSidedInterpolation;
+    ro.linearInterpolationTest = st.linearInterpolation;
     ro.adaptiveRays = st.adaptiveRays;
     ro.adaptiveTolerance = st.adaptiveTolerance;
     ro.emissivePass = plan.on(Effect::EmissivePass);
@@ -247,17 +311,21 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                          : std::string(st.jitter ? "jittered " : "") + "cube " + std::to_string(st.cubeResolution);
     if (st.interpolationPasses > 0 && st.interpolationThreshold > 0.0f)
       report.sampler += ", interpolation " + std::to_string(st.interpolationPasses) + " (threshold " +
-                        fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") + ")";
+                        fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") +
+                        (st.linearInterpolation ? ", linear test" : "") + ")";
     if (st.adaptiveRays) report.sampler += ", adaptive rays (tolerance " + fmt(st.adaptiveTolerance) + ")";
     if (st.laterPassRays < 1.0) report.sampler += ", later passes " + fmt(float(st.laterPassRays)) + " of the rays";
     if (st.bounceExtrapolation) report.sampler += ", bounce tail";
     ro.bounces = st.bounces;
+    ro.keepPassIrradiance = !options.dumpDir.empty();  // only the dump reads it
     ro.threads = st.threads;
     ro.seed = st.seed;
     if (options.progress)
       ro.progress = [&](int pass, size_t done, size_t all) {
         options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
       };
+    ro.passStarts = hooks.radiosityPassStarts;
+    if (hooks.stageStarts) hooks.stageStarts("radiosity");
     lighting = bakeLightmap(scene, atlas, texels, *capture, ro);
     for (const std::string& n : lighting.notes) report.notes.push_back(n);
     report.passes = lighting.passes;
@@ -266,10 +334,37 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     for (const PassReport& p : lighting.passes) (p.pass == 1 ? report.work.emissiveRays : report.work.bounceRays) += p.rays;
     timer.done("radiosity");
 
+    // Seams (docs/bake.md "Seams"): stitched in the float SH here and in the codes after the
+    // encode, in the luma range of the lighting as baked, so that no other texel changes.
+    std::optional<SeamSamples> seams;
+    SeamSystems seamSystems;
+    StitchedTexels stitched;
+    LumaRangeOptions lumaRange;
+    if (plan.seams.on) {
+      const auto seamStart = std::chrono::steady_clock::now();
+      seams = sampleSeams(scene, atlas);
+      seamSystems = buildSeamSystems(*seams, lighting.valid);
+      lumaRange.fixed = lightmapLumaRange(lighting, texels);
+      stitchLightmapSeams(lighting, seamSystems, &stitched);
+      SeamReport& sr = report.seams;
+      sr.stitched = true;
+      sr.edges = seams->edges;
+      sr.instances = seams->instances;
+      sr.creases = seams->creases;
+      sr.pairs = seamSystems.pairs;
+      sr.skippedPairs = seamSystems.skippedPairs;
+      sr.texels = seamSystems.texels;
+      sr.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
+      timer.done("seam stitch");
+    }
+
     std::vector<std::vector<uint8_t>> shadowDf;
-    if (shadowMap && plan.on(Effect::StaticShadow)) {
-      auto df = bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
-                                        capture.get(), dfo);
+    if (plan.on(Effect::StaticShadow) && sunShadowMap()) {
+      auto bakeDf = [&] {
+        return bakeShadowDistanceField(scene, texels, dfo.mode == DistanceFieldOptions::Mode::Rays ? nullptr : &*shadowMap,
+                                       capture.get(), dfo);
+      };
+      auto df = hooks.distanceField ? hooks.distanceField(bakeDf) : bakeDf();
       if (!df) return df.error();
       distanceField = std::move(*df);
       shadowDf = distanceField->pages;
@@ -285,17 +380,43 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
                                   "² shadow map" + (dfo.mode == DistanceFieldOptions::Mode::Rays ? " (reference mode: rays)" : ""));
       timer.done("distance field");
     }
-    EncodedLightmap encoded = encodeLightmap(lighting, texels, shadowDf);
+    EncodedLightmap encoded = encodeLightmap(lighting, texels, shadowDf, lumaRange);
     report.maxLuma = encoded.maxLuma;
     report.clippedL0 = encoded.clippedL0;
     report.clippedL1 = encoded.clippedL1;
-    for (const EncodedLightmapPage& p : encoded.pages) {
-      format::LightmapPage page;
-      page.width = page.height = uint32_t(p.size);
-      page.image0 = p.image0;
-      page.image1 = p.image1;
-      out.pages.push_back(std::move(page));
+    if (seams) {
+      timer.done("encode");
+      const auto seamStart = std::chrono::steady_clock::now();
+      // The pages as the bake without the stitch makes them (the same luma range): the
+      // irradiance range gaps are measured against, and the "before" of the report.
+      const std::vector<format::LightmapPage> before =
+          unstitchedPages(levelPages(encoded), stitched, texels, encoded.maxLuma);
+      const glm::vec3 range = decodedIrradianceRange(before, encoded.maxLuma, texels);
+      const EncodedStitchStats st2 = stitchEncodedSeams(encoded, seamSystems, range);
+      SeamReport& sr = report.seams;
+      sr.codeMoves = st2.codeMoves + st2.decodedMoves;
+      sr.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - seamStart).count();
+      timer.doneAgain("seam stitch");
+      // The measure: the same pairs decoded from the texels as baked and as stitched.
+      const std::vector<format::LightmapPage> after = levelPages(encoded);
+      sr.before = measureSeamDiscontinuity(*seams, before, encoded.maxLuma, range, lighting.valid);
+      sr.after = measureSeamDiscontinuity(*seams, after, encoded.maxLuma, range, lighting.valid);
+      for (size_t pg = 0; pg < stitched.size(); ++pg)
+        for (const auto& [i, sh] : stitched[pg]) {
+          TexelFootprint one;
+          one.texel[0] = i;
+          one.weight[0] = 1.0f;
+          one.count = 1;
+          const glm::vec3 n = texels.pages[pg].texels[i].normal == glm::vec3(0.0f) ? glm::vec3(0.0f, 1.0f, 0.0f)
+                                                                                 : texels.pages[pg].texels[i].normal;
+          const glm::vec3 change = glm::abs(decodedIrradianceAt(after[pg], one, encoded.maxLuma, n) -
+                                            decodedIrradianceAt(before[pg], one, encoded.maxLuma, n));
+          for (int c = 0; c < 3; ++c)
+            if (range[c] > 0.0f) sr.maxTexelChange = std::max(sr.maxTexelChange, double(change[c] / range[c]));
+        }
+      timer.doneAgain("seam measure");
     }
+    out.pages = levelPages(encoded);
     out.lightmapped = true;
     out.bakedEffects |= format::kBakedLightmap;
     out.lumaMax = encoded.maxLuma;
@@ -307,7 +428,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     std::string skipped;
     for (const std::string& n : lighting.notes) skipped += (skipped.empty() ? "" : "; ") + n;
     if (!skipped.empty()) setMeta("lightingNotes", skipped);
-    timer.done("encode");
+    timer.doneAgain("encode");
     if (!options.dumpDir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(options.dumpDir, ec);
@@ -332,8 +453,9 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     po.placement.wholeSceneVolume = plan[Effect::Probes].forced;
     if (options.progress)
       po.progress = [&](size_t done, size_t all) { options.progress("probes", all ? double(done) / double(all) : 1.0); };
+    if (hooks.stageStarts) hooks.stageStarts("probes");
     SunVisibilityFn sunVisible;  // empty: one ray per probe (no sun: no shadow at all)
-    if (shadowMap) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
+    if (sunShadowMap()) sunVisible = [&shadowMap](const glm::vec3& p) { return shadowMap->lit(p); };
     auto pb = bakeProbes(scene, *capture, finalRadiance(scene, atlas, lighting), sunVisible, po);
     if (!pb) return makeError(name + ": " + pb.message());
     for (const std::string& n : pb->notes) report.notes.push_back(n);
@@ -464,7 +586,10 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
 
 Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
                                               const std::vector<format::Target>& targets,
-                                              std::vector<BakeReport>& reports, BakeDetail* detail) {
+                                              std::vector<BakeReport>& reports, BakeDetail* detail,
+                                              const BakeHooks* hooks) {
+  const BakeHooks none;
+  const BakeHooks& hook = hooks ? *hooks : none;
   const auto start = std::chrono::steady_clock::now();
   reports.assign(targets.size(), BakeReport{});
   if (targets.empty()) return makeError(sceneName(scene) + ": no target to bake for");
@@ -480,7 +605,7 @@ Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOpti
     for (size_t b = 0; b < bakes.size(); ++b)
       if (sameAtlas(bakes[b].atlas, *atlas)) found = b;
     if (found == bakes.size()) {
-      auto lit = bakeLighting(scene, *plan, options, std::move(*atlas), bakes.empty() ? detail : nullptr);
+      auto lit = bakeLighting(scene, *plan, options, std::move(*atlas), bakes.empty() ? detail : nullptr, hook);
       if (!lit) return lit.error();
       bakes.push_back(std::move(*lit));
       ownerOf.push_back(t);
@@ -489,6 +614,7 @@ Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOpti
     }
     bakeOf[t] = found;
   }
+  if (hook.stageStarts) hook.stageStarts("pack");
   for (size_t t = 0; t < targets.size(); ++t) {
     BakeReport& r = reports[t];
     const bool shared = r.sharedLighting;

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "cooker/bake/bake_hooks.h"
 #include "cooker/import/scene.h"
 #include "cooker/pack/pack_scene.h"
 #include "cooker/plan/bake_plan.h"
 #include "cooker/radiosity/radiosity.h"
+#include "cooker/seams/seam_discontinuity.h"
 #include "cooker/shadow/distance_field.h"
 #include "cooker/texels/texels.h"
 #include "cooker/atlas/atlas.h"
@@ -37,9 +39,22 @@ struct BakeWork {
   uint64_t environmentTexels = 0;   // prefiltered environment texels (all levels)
 };
 
+// The seam stitch (docs/bake.md "Seams"): what it found, what it moved, and the decoded gap
+// between the two sides of the seams (gap / range, seam_discontinuity.h) before and after.
+// "before" decodes the stitched texels' baked values, encoded in the same luma range.
+struct SeamReport {
+  bool stitched = false;
+  size_t edges = 0, instances = 0, creases = 0;
+  size_t pairs = 0, skippedPairs = 0, texels = 0, codeMoves = 0;
+  SeamDiscontinuity before, after;
+  double maxTexelChange = 0.0;  // the largest change of a stitched texel's decoded irradiance / range
+  double seconds = 0.0;
+};
+
 struct BakeStage {
   std::string name;
-  double seconds = 0.0;
+  double seconds = 0.0;     // wall
+  double cpuSeconds = 0.0;  // CPU time of the whole process (every thread) during the stage
 };
 
 struct BakeReport {
@@ -54,6 +69,7 @@ struct BakeReport {
   size_t clippedL0 = 0, clippedL1 = 0;
   size_t probes = 0, invalidProbes = 0, movedProbes = 0;
   size_t shadowEdgeTexels = 0;
+  SeamReport seams;
   std::vector<PassReport> passes;
   std::vector<BakeStage> stages;
   std::vector<std::string> notes;     // what was skipped and why
@@ -80,9 +96,11 @@ Result<format::Level> bakeLevel(const Scene& scene, const BakeOptions& options, 
 // Bakes the lighting once and packs every target of `targets` from it: a target whose
 // lightmap page limit gives a different atlas gets a bake of its own (reports[i].notes says
 // so). Each level is byte for byte what bakeLevel() makes for that target alone.
-// `reports` gets one report per target.
+// `reports` gets one report per target. `hooks` (bake_hooks.h) may stand between the stages
+// and their work; the bytes are the same with or without them.
 Result<std::vector<format::Level>> bakeLevels(const Scene& scene, const BakeOptions& options,
                                               const std::vector<format::Target>& targets,
-                                              std::vector<BakeReport>& reports, BakeDetail* detail = nullptr);
+                                              std::vector<BakeReport>& reports, BakeDetail* detail = nullptr,
+                                              const BakeHooks* hooks = nullptr);
 
 }  // namespace glim::cook

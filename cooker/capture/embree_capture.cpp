@@ -4,21 +4,23 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
-#include <thread>
 
 #include "cooker/capture/cube_sh.h"
+#include "cooker/capture/spatial_order.h"
+#include "cooker/parallel/parallel_for.h"
 
 namespace glim::cook {
 
 namespace {
 
-// What a geometry id stands for, and its world-space triangles for hit normals.
+// What a geometry id stands for, and its triangles for hit normals: world space, or object
+// space for the primitives of a shared mesh's sub-scene (instance -1 there: the Embree
+// instance that was hit says which scene instance it is).
 struct GeometryInfo {
   SurfaceHit::Kind kind = SurfaceHit::Kind::Mesh;
   int instance = -1;
@@ -27,6 +29,23 @@ struct GeometryInfo {
   std::vector<float> positions;    // xyz per vertex (Embree reads it in place, padded)
   std::vector<uint32_t> indices;   // 3 per triangle
   std::vector<glm::vec3> normals;  // unit geometric normal per triangle (front: counter-clockwise)
+};
+
+// A mesh that several instances place, traced once in object space (EmbreeSceneOptions::instancing).
+struct SharedMesh {
+  RTCScene scene = nullptr;
+  std::vector<int> geometryOf;  // sub-scene geometry id -> geometries_ index
+};
+
+// One Embree instance of a shared mesh.
+struct InstanceInfo {
+  int instance = -1;                // Scene::instances index
+  const SharedMesh* mesh = nullptr;
+  // Object-space triangle normals to world space: the cofactor matrix det(M)·M⁻ᵀ of the
+  // transform's linear part. The normal of the transformed triangle, cross(Mb − Ma, Mc − Ma),
+  // is exactly cof(M)·cross(b − a, c − a), so a mirroring transform turns the front the way
+  // the world-space triangles of the flattened scene face.
+  glm::mat3 normalMatrix{1.0f};
 };
 
 uint64_t splitmix64(uint64_t x) {
@@ -53,6 +72,8 @@ class EmbreeCapture final : public RadianceCapture {
   EmbreeCapture() = default;
   ~EmbreeCapture() override {
     if (scene_) rtcReleaseScene(scene_);
+    for (const auto& m : sharedMeshes_)
+      if (m->scene) rtcReleaseScene(m->scene);
     if (device_) rtcReleaseDevice(device_);
   }
   EmbreeCapture(const EmbreeCapture&) = delete;
@@ -69,11 +90,31 @@ class EmbreeCapture final : public RadianceCapture {
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
+    // Meshes placed by several included instances (with invertible transforms: Embree traces
+    // an instance by taking the ray into object space) are shared; the rest are flattened.
+    auto included = [&](const Instance& inst) {
+      return !(inst.dynamic && !options.includeDynamic) && inst.mesh >= 0 && size_t(inst.mesh) < scene.meshes.size();
+    };
+    auto instanceable = [&](const Instance& inst) {
+      const float det = glm::determinant(glm::mat3(inst.transform));
+      return std::isfinite(det) && det != 0.0f && inst.transform[0][3] == 0.0f && inst.transform[1][3] == 0.0f &&
+             inst.transform[2][3] == 0.0f && inst.transform[3][3] == 1.0f;
+    };
+    std::vector<int> placements(scene.meshes.size(), 0);
+    if (options.instancing)
+      for (const Instance& inst : scene.instances)
+        if (included(inst) && instanceable(inst)) ++placements[size_t(inst.mesh)];
+    std::vector<const SharedMesh*> shared(scene.meshes.size(), nullptr);
     for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
       const Instance& inst = scene.instances[ii];
-      if (inst.dynamic && !options.includeDynamic) continue;
-      if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
+      if (!included(inst)) continue;
       const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
+      if (placements[size_t(inst.mesh)] >= 2 && instanceable(inst)) {
+        const SharedMesh*& m = shared[size_t(inst.mesh)];
+        if (!m) m = addSharedMesh(mesh);
+        addInstance(*m, int(ii), inst.transform);
+        continue;
+      }
       for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         const Primitive& prim = mesh.primitives[pi];
         if (prim.indices.empty()) continue;
@@ -87,7 +128,7 @@ class EmbreeCapture final : public RadianceCapture {
           g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
         }
         g.indices = prim.indices;
-        addTriangles(std::move(g));
+        addTriangles(scene_, std::move(g));
       }
     }
     if (options.includeShapeLights) {
@@ -104,7 +145,7 @@ class EmbreeCapture final : public RadianceCapture {
             g.positions.insert(g.positions.end(), {w.x, w.y, w.z});
           }
           g.indices.assign(std::begin(kBoxTriangles), std::end(kBoxTriangles));
-          addTriangles(std::move(g));
+          addTriangles(scene_, std::move(g));
         }
       }
     }
@@ -125,9 +166,18 @@ class EmbreeCapture final : public RadianceCapture {
     std::vector<uint64_t> rays(points.size(), 0), back(points.size(), 0);
     std::vector<uint8_t> early(points.size(), 0);
 
-    parallelFor(
-        points.size(), options.threads,
-        [&](size_t i) { capturePoint(points[i], i, layout, radiance, options, result.sh[i], rays[i], back[i], early[i]); },
+    // Traced along a Morton curve of the positions (spatial_order.h), the results stored by index.
+    std::vector<glm::vec3> positions(points.size());
+    for (size_t i = 0; i < points.size(); ++i) positions[i] = points[i].position;
+    const std::vector<uint32_t> order = mortonOrder(positions);
+    parallelForScratch(
+        points.size(), kPointChunk, options.threads, [] { return CaptureScratch{}; },
+        [&](CaptureScratch& scratch, size_t begin, size_t end) {
+          for (size_t k = begin; k < end; ++k) {
+            const size_t i = order[k];
+            capturePoint(points[i], i, layout, radiance, options, scratch, result.sh[i], rays[i], back[i], early[i]);
+          }
+        },
         options.progress);
     for (size_t i = 0; i < points.size(); ++i) {
       result.stats.rays += rays[i];
@@ -142,21 +192,23 @@ class EmbreeCapture final : public RadianceCapture {
 
   std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int threadCount) const override {
     std::vector<uint8_t> out(rays.size(), 0);
-    parallelFor(rays.size(), threadCount, [&](size_t i) {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.filter = nullptr;
-      RTCRay ray;
-      const ShadowRay& r = rays[i];
-      ray.org_x = r.origin.x; ray.org_y = r.origin.y; ray.org_z = r.origin.z;
-      ray.dir_x = r.direction.x; ray.dir_y = r.direction.y; ray.dir_z = r.direction.z;
-      ray.tnear = 0.0f;
-      ray.tfar = r.maxDistance;
-      ray.mask = kOccluderMask;
-      ray.flags = 0;
-      ray.time = 0.0f;
-      rtcOccluded1(scene_, &context, &ray);
-      out[i] = ray.tfar < 0.0f ? 1 : 0;
+    parallelFor(rays.size(), kPointChunk, threadCount, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        context.filter = nullptr;
+        RTCRay ray;
+        const ShadowRay& r = rays[i];
+        ray.org_x = r.origin.x; ray.org_y = r.origin.y; ray.org_z = r.origin.z;
+        ray.dir_x = r.direction.x; ray.dir_y = r.direction.y; ray.dir_z = r.direction.z;
+        ray.tnear = 0.0f;
+        ray.tfar = r.maxDistance;
+        ray.mask = kOccluderMask;
+        ray.flags = 0;
+        ray.time = 0.0f;
+        rtcOccluded1(scene_, &context, &ray);
+        out[i] = ray.tfar < 0.0f ? 1 : 0;
+      }
     });
     return out;
   }
@@ -164,32 +216,52 @@ class EmbreeCapture final : public RadianceCapture {
  private:
   static constexpr unsigned kOccluderMask = 1u;   // meshes
   static constexpr unsigned kEmitterMask = 2u;    // shape lights
+  static constexpr size_t kPointChunk = 64;       // points (or shadow rays) per chunk of the parallel loop
 
-  template <class Fn>
-  static void parallelFor(size_t count, int threadCount, const Fn& fn,
-                          const std::function<void(size_t, size_t)>& progress = {}) {
-    unsigned threads = threadCount > 0 ? unsigned(threadCount) : std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min<unsigned>(threads, unsigned(std::max<size_t>(1, count / 64)));
-    std::atomic<size_t> next{0};
-    auto worker = [&](bool reports) {
-      for (;;) {
-        size_t begin = next.fetch_add(64);
-        if (begin >= count) return;
-        size_t end = std::min(count, begin + 64);
-        for (size_t i = begin; i < end; ++i) fn(i);
-        if (reports && progress) progress(std::min(count, next.load()), count);
-      }
-    };
-    if (threads <= 1) {
-      worker(true);
-      return;
+  // The sub-scene of a shared mesh: its primitives in object space, in primitive order.
+  const SharedMesh* addSharedMesh(const Mesh& mesh) {
+    auto m = std::make_unique<SharedMesh>();
+    m->scene = rtcNewScene(device_);
+    rtcSetSceneFlags(m->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m->scene, RTC_BUILD_QUALITY_HIGH);
+    for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+      const Primitive& prim = mesh.primitives[pi];
+      if (prim.indices.empty()) continue;
+      GeometryInfo g;
+      g.kind = SurfaceHit::Kind::Mesh;
+      g.primitive = int(pi);
+      g.positions.reserve(prim.positions.size() * 3 + 1);
+      for (const glm::vec3& p : prim.positions) g.positions.insert(g.positions.end(), {p.x, p.y, p.z});
+      g.indices = prim.indices;
+      const unsigned id = addTriangles(m->scene, std::move(g));
+      if (m->geometryOf.size() <= id) m->geometryOf.resize(id + 1, -1);
+      m->geometryOf[id] = int(geometries_.size() - 1);
     }
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker, t == 0);
-    for (auto& t : pool) t.join();
+    rtcCommitScene(m->scene);
+    sharedMeshes_.push_back(std::move(m));
+    return sharedMeshes_.back().get();
   }
 
-  void addTriangles(GeometryInfo g) {
+  void addInstance(const SharedMesh& mesh, int sceneInstance, const glm::mat4& transform) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(geom, mesh.scene);
+    rtcSetGeometryTimeStepCount(geom, 1);
+    rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &transform[0][0]);
+    rtcSetGeometryMask(geom, kOccluderMask);
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    InstanceInfo info;
+    info.instance = sceneInstance;
+    info.mesh = &mesh;
+    const glm::vec3 c0(transform[0]), c1(transform[1]), c2(transform[2]);
+    info.normalMatrix = glm::mat3(glm::cross(c1, c2), glm::cross(c2, c0), glm::cross(c0, c1));
+    if (instanceOf_.size() <= id) instanceOf_.resize(id + 1, -1);
+    instanceOf_[id] = int(instances_.size());
+    instances_.push_back(info);
+  }
+
+  unsigned addTriangles(RTCScene target, GeometryInfo g) {
     g.normals.resize(g.indices.size() / 3);
     for (size_t t = 0; t < g.normals.size(); ++t) {
       auto vtx = [&](uint32_t vi) { return glm::vec3(g.positions[vi * 3], g.positions[vi * 3 + 1], g.positions[vi * 3 + 2]); };
@@ -204,7 +276,7 @@ class EmbreeCapture final : public RadianceCapture {
                                3 * sizeof(float), (g.positions.size() - 1) / 3);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, g.indices.data(), 0,
                                3 * sizeof(uint32_t), g.indices.size() / 3);
-    attach(geom, std::move(g));
+    return attach(target, geom, std::move(g));
   }
 
   void addSphere(GeometryInfo g, const glm::vec3& centre, float radius) {
@@ -212,17 +284,21 @@ class EmbreeCapture final : public RadianceCapture {
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, g.positions.data(), 0,
                                4 * sizeof(float), 1);
-    attach(geom, std::move(g));
+    attach(scene_, geom, std::move(g));
   }
 
-  void attach(RTCGeometry geom, GeometryInfo g) {
+  // Attaches to `target` (the top-level scene or a shared mesh's sub-scene); returns the id there.
+  unsigned attach(RTCScene target, RTCGeometry geom, GeometryInfo g) {
     rtcSetGeometryMask(geom, g.kind == SurfaceHit::Kind::ShapeLight ? kEmitterMask : kOccluderMask);
     geometries_.push_back(std::make_unique<GeometryInfo>(std::move(g)));  // stable buffer addresses
     rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene_, geom);
+    unsigned id = rtcAttachGeometry(target, geom);
     rtcReleaseGeometry(geom);
-    if (ids_.size() <= id) ids_.resize(id + 1, -1);
-    ids_[id] = int(geometries_.size() - 1);
+    if (target == scene_) {
+      if (ids_.size() <= id) ids_.resize(id + 1, -1);
+      ids_[id] = int(geometries_.size() - 1);
+    }
+    return id;
   }
 
   // The rays of one point, in trace order: directions, the scalar weight of each (its SH
@@ -265,16 +341,24 @@ class EmbreeCapture final : public RadianceCapture {
     return order;
   }
 
-  // Per-thread tables of the hemisphere sampler for one row count: strata in trace order and
-  // each column's centre angle.
+  // Tables of the hemisphere sampler for one row count, kept in a worker's scratch: strata in
+  // trace order and each column's centre angle.
   struct HemisphereTables {
     int rows = 0;
     std::vector<uint32_t> order;
     std::vector<uint32_t> rowOf, colOf;  // of each stratum of `order`
     std::vector<glm::vec2> column;       // cos, sin of each column's centre φ
   };
-  static const HemisphereTables& hemisphereTables(int rows) {
-    thread_local HemisphereTables t;
+  // A worker's buffers for making one point's directions (reused from point to point).
+  struct DirectionScratch {
+    HemisphereTables tables;
+    std::vector<float> xi, delta, cosC, sinC;  // per kept stratum
+    std::vector<uint32_t> permCol, permRow;    // the point's column and row permutations
+    std::vector<uint32_t> faceOrder;           // tiledOrder(n, n) of a cube face
+    int faceOrderN = 0;
+  };
+  static const HemisphereTables& hemisphereTables(DirectionScratch& scratch, int rows) {
+    HemisphereTables& t = scratch.tables;
     if (t.rows != rows) {
       const int cols = 3 * rows;
       t.rows = rows;
@@ -325,10 +409,10 @@ class EmbreeCapture final : public RadianceCapture {
   // float cosθ, so an open uniform sky still gives every ray exactly its share.
   template <class Keep>
   static void hemisphereDirections(const CapturePoint& p, uint64_t pointHash, int rows, const Keep& keep,
-                                   PointRays& out) {
+                                   DirectionScratch& scratch, PointRays& out) {
     const int cols = 3 * rows;
     const double weightScale = 3.14159265358979323846 / (double(rows) * double(cols));  // π / M
-    const HemisphereTables& tables = hemisphereTables(rows);
+    const HemisphereTables& tables = hemisphereTables(scratch, rows);
     // Orthonormal basis about the normal (Duff et al. 2017).
     const glm::vec3 nrm = glm::normalize(p.normal);
     const float sign = std::copysign(1.0f, nrm.z);
@@ -342,7 +426,7 @@ class EmbreeCapture final : public RadianceCapture {
     out.resize(first + tables.order.size());
     // First the seeded place of every kept stratum's sample (scalar: a 64-bit hash each), then
     // the directions from it in a loop the compiler vectorises.
-    thread_local std::vector<float> xiT, deltaT, cosC, sinC;
+    std::vector<float> &xiT = scratch.xi, &deltaT = scratch.delta, &cosC = scratch.cosC, &sinC = scratch.sinC;
     xiT.resize(tables.order.size());
     deltaT.resize(xiT.size());
     cosC.resize(xiT.size());
@@ -354,7 +438,7 @@ class EmbreeCapture final : public RadianceCapture {
     // (and every row's of cosθ): an occluder edge along φ = const (a vertical post seen from
     // the floor) or along θ = const is met at evenly spread offsets instead of independent
     // ones. Each sample stays uniform in its stratum, so the estimator stays unbiased.
-    thread_local std::vector<uint32_t> permCol, permRow;
+    std::vector<uint32_t> &permCol = scratch.permCol, &permRow = scratch.permRow;
     {
       permCol.resize(size_t(cols));
       permRow.resize(size_t(rows));
@@ -403,16 +487,16 @@ class EmbreeCapture final : public RadianceCapture {
 
   // The directions of one point and each one's weight, in trace order.
   static void pointDirections(const CapturePoint& p, uint64_t key, const CubeLayout& layout,
-                              const CaptureOptions& options, PointRays& out) {
+                              const CaptureOptions& options, DirectionScratch& scratch, PointRays& out) {
     const uint64_t pointHash = splitmix64((uint64_t(options.seed) << 32) ^ key);
     if (options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
-      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, out);
+      hemisphereDirections(p, pointHash, hemisphereRows(options), [](size_t) { return true; }, scratch, out);
       return;
     }
     const int n = layout.n;
     const double h = 2.0 / n;
-    thread_local std::vector<uint32_t> faceOrder;
-    thread_local int faceOrderN = 0;
+    std::vector<uint32_t>& faceOrder = scratch.faceOrder;
+    int& faceOrderN = scratch.faceOrderN;
     if (faceOrderN != n) {
       faceOrder = tiledOrder(n, n);
       faceOrderN = n;
@@ -538,8 +622,8 @@ class EmbreeCapture final : public RadianceCapture {
         rtcIntersect16(valid, scene_, &context, &packet);
         for (size_t l = 0; l < count; ++l) {
           const glm::vec3 d = rays.dir(base + l);
-          const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.primID[l], packet.hit.u[l],
-                                             packet.hit.v[l], packet.ray.tfar[l], origin, d);
+          const SurfaceHit hit = describeHit(packet.hit.geomID[l], packet.hit.instID[0][l], packet.hit.primID[l],
+                                             packet.hit.u[l], packet.hit.v[l], packet.ray.tfar[l], origin, d);
           if (hit.backFace) ++backCount;
           setRadiance(l, radiance(hit, d));
         }
@@ -592,21 +676,32 @@ class EmbreeCapture final : public RadianceCapture {
     return std::max({spread.x, spread.y, spread.z}) <= tolerance * scale;
   }
 
+  // A worker's buffers for capturing one point after another (parallelForScratch hands each
+  // worker its own, so no two points being captured at once share one).
+  struct CaptureScratch {
+    DirectionScratch directions;
+    LaneAccumulator acc;
+    PointRays rays;
+    std::vector<uint8_t> first, blockCount;  // adaptive: per stratum: in the first batch; its block's strata
+    std::vector<glm::vec3> L;                // adaptive: per ray of `rays`, the radiance it carries
+    std::vector<uint32_t> rayOf;             // adaptive: stratum -> index in rays
+  };
+
   void capturePoint(const CapturePoint& p, size_t pointIndex, const CubeLayout& layout, const RadianceFn& radiance,
-                    const CaptureOptions& options, math::Sh1Rgb& out, uint64_t& rayCount, uint64_t& backCount,
-                    uint8_t& stoppedEarly) const {
+                    const CaptureOptions& options, CaptureScratch& scratch, math::Sh1Rgb& out, uint64_t& rayCount,
+                    uint64_t& backCount, uint8_t& stoppedEarly) const {
     const glm::vec3 origin = p.position + p.normal * options.normalOffset;
     const uint64_t key = p.sampleKey == CapturePoint::kIndexKey ? uint64_t(pointIndex) : p.sampleKey;
-    thread_local LaneAccumulator acc;
+    LaneAccumulator& acc = scratch.acc;
     acc = LaneAccumulator{};
-    thread_local PointRays rays;
+    PointRays& rays = scratch.rays;
     rays.clear();
     if (options.adaptiveRays && options.sampler == CaptureSampler::Hemisphere && !p.fullSphere) {
       // First batch: one stratum of every 2×2 block (fewer at odd edges), picked by a hash
       // of the point and the block; its ray stands for the block's nb strata.
       const uint64_t pointHash = splitmix64((uint64_t(options.seed) << 32) ^ key);
       const int rows = hemisphereRows(options), cols = 3 * rows;
-      thread_local std::vector<uint8_t> first, blockCount;  // per stratum: in the batch; its block's strata
+      std::vector<uint8_t> &first = scratch.first, &blockCount = scratch.blockCount;
       first.assign(size_t(rows) * size_t(cols), 0);
       blockCount.assign(first.size(), 1);
       for (int br = 0; br < rows; br += 2)
@@ -618,12 +713,12 @@ class EmbreeCapture final : public RadianceCapture {
           first[k] = 1;
           blockCount[k] = uint8_t(h * w);
         }
-      thread_local std::vector<glm::vec3> L;  // per ray of `rays`: the radiance it carries
+      std::vector<glm::vec3>& L = scratch.L;
       L.clear();
       auto keep = [&](const RayGroup& g) {
         for (size_t l = 0; l < g.count; ++l) L.push_back({g.lr[l], g.lg[l], g.lb[l]});
       };
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, rays);
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] != 0; }, scratch.directions, rays);
       const size_t batch = rays.size();
       traceRays(origin, rays, 0, batch, radiance, options, backCount, keep);
       rayCount += batch;
@@ -654,28 +749,45 @@ class EmbreeCapture final : public RadianceCapture {
         return;
       }
       // The rest, then the full estimator over every stratum in trace order (as without the option).
-      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, rays);
+      hemisphereDirections(p, pointHash, rows, [&](size_t k) { return first[k] == 0; }, scratch.directions, rays);
       traceRays(origin, rays, batch, rays.size(), radiance, options, backCount, keep);
       rayCount += rays.size() - batch;
-      thread_local std::vector<uint32_t> rayOf;  // stratum -> index in rays
+      std::vector<uint32_t>& rayOf = scratch.rayOf;
       rayOf.assign(first.size(), 0);
       for (size_t r = 0; r < rays.size(); ++r) rayOf[rays.cell[r]] = uint32_t(r);
-      const std::vector<uint32_t>& order = hemisphereTables(rows).order;
+      const std::vector<uint32_t>& order = hemisphereTables(scratch.directions, rows).order;
       feed([&](size_t i) { return rayOf[order[i]]; }, order.size(), [](size_t) { return 1.0f; });
       out = acc.sum();
       return;
     }
-    pointDirections(p, key, layout, options, rays);
+    pointDirections(p, key, layout, options, scratch.directions, rays);
     rayCount += rays.size();
     traceRays(origin, rays, 0, rays.size(), radiance, options, backCount,
               [&](const RayGroup& g) { acc.add(g.x, g.y, g.z, g.w, g.lr, g.lg, g.lb); });
     out = acc.sum();
   }
 
-  SurfaceHit describeHit(unsigned geomID, unsigned primID, float u, float v, float tfar, const glm::vec3& origin,
-                         const glm::vec3& dir) const {
+  SurfaceHit describeHit(unsigned geomID, unsigned instID, unsigned primID, float u, float v, float tfar,
+                         const glm::vec3& origin, const glm::vec3& dir) const {
     SurfaceHit hit;
     if (geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    if (instID != RTC_INVALID_GEOMETRY_ID) {
+      // A shared mesh: geomID is the primitive's id in the sub-scene, instID the instance's.
+      const InstanceInfo& inst = instances_[size_t(instanceOf_[instID])];
+      const GeometryInfo& g = *geometries_[size_t(inst.mesh->geometryOf[geomID])];
+      hit.kind = SurfaceHit::Kind::Mesh;
+      hit.instance = inst.instance;
+      hit.primitive = g.primitive;
+      hit.triangle = primID;
+      hit.barycentric = {u, v};
+      hit.distance = tfar;
+      hit.position = origin + dir * tfar;
+      const glm::vec3 n = inst.normalMatrix * g.normals[primID];
+      const float len = glm::length(n);
+      hit.geometricNormal = len > 0.0f ? n / len : glm::vec3(0.0f);
+      hit.backFace = glm::dot(hit.geometricNormal, dir) > 0.0f;
+      return hit;
+    }
     const GeometryInfo& g = *geometries_[size_t(ids_[geomID])];
     hit.kind = g.kind;
     hit.instance = g.instance;
@@ -697,7 +809,10 @@ class EmbreeCapture final : public RadianceCapture {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<std::unique_ptr<GeometryInfo>> geometries_;
-  std::vector<int> ids_;  // Embree geometry id -> geometries_ index
+  std::vector<int> ids_;  // top-level Embree geometry id -> geometries_ index (-1: an instance)
+  std::vector<std::unique_ptr<SharedMesh>> sharedMeshes_;
+  std::vector<InstanceInfo> instances_;
+  std::vector<int> instanceOf_;  // top-level Embree geometry id -> instances_ index (-1: not an instance)
 };
 
 }  // namespace

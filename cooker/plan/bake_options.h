@@ -56,6 +56,7 @@ struct BakeOptions {
   float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel
   // Opt-in, off in every quality preset (docs/bake.md "Adaptive rays", "Interpolation"):
   bool oneSidedInterpolation = false;  // --one-sided-interpolation
+  bool linearInterpolation = false;    // --linear-interpolation
   bool adaptiveRays = false;           // --adaptive-rays
   float adaptiveTolerance = -1.0f;     // --adaptive-tolerance T in [0, 1]; negative = 0.01
   int bounces = -1;            // -1 = auto
@@ -68,16 +69,26 @@ struct BakeOptions {
   uint32_t seed = 1;           // --seed: the captures' sample patterns (the output depends on it, not on threads)
   int shadowMapResolution = 0; // 0 = from quality
   bool staticShadowRays = false;  // --static-shadow rays: the DF's reference mode (Embree rays to the sun)
+  // --instancing on|off: a mesh placed by several static instances is traced as one Embree
+  // sub-scene under each instance's transform (docs/bake.md "Instancing"); off copies every
+  // instance's triangles into one world-space scene.
+  bool instancing = true;
   float probeSpacing = 0.0f;   // --probe-spacing: the default volume's spacing; 0 = from its bounds and the probe budget
   int probeBudget = 0;         // --probe-budget: most probes of the default volume; 0 = 4096
   // Lightmap or probes per instance (docs/bake.md "Lightmap or probes"); unset = 16 and 1.
   UnwrapMode unwrap = UnwrapMode::Auto;  // --unwrap auto|always|never
   double lightmapMinTexels = -1.0;  // --lightmap-min-texels: smaller surfaces (in texels) are probe-lit
   double lightmapMinWidth = -1.0;   // --lightmap-min-width: narrower instances (texels across) are probe-lit
+  bool seamStitch = true;      // --seam-stitch on|off: texels on both sides of a chart seam agree (docs/bake.md "Seams")
   std::array<EffectMode, kEffectCount> effects{};  // --effect NAME=on|off
   std::string sky;             // --sky R,G,B | FILE: replaces the scene's sky ("" = the scene's)
   std::string sun;             // --sun AZIMUTH,ELEVATION[,R,G,B]: replaces the scene's sun
   std::string dumpDir;         // "" = no dump
+  // Distributed bake (docs/distributed.md): the work directory, shards per step (0 = not
+  // given: 1), and whether to continue the bake in the directory. None changes the bytes.
+  std::string workDir;         // --work-dir DIR; "" = the single-process bake
+  int shards = 0;              // --shards N
+  bool resume = false;         // --resume
   // Called with a stage name and its progress in [0, 1]; may be empty.
   std::function<void(const std::string& stage, double fraction)> progress;
 

@@ -147,6 +147,12 @@ std::vector<BakeOptionSpec> makeTable() {
                [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.oneSidedInterpolation = true; return {}; },
                [](const O& o) -> std::string { return o.oneSidedInterpolation ? "on" : ""; },
                [](const S& s) -> std::string { return s.oneSidedInterpolation ? "on" : "off"; }});
+  t.push_back({"linear-interpolation", OptionType::Flag, "", 0, 0, false, "",
+               "Interpolate where a pair's neighbours and the two beyond them lie on a line, instead of where the "
+               "pair agrees (docs/bake.md \"Adaptive interpolation\").",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.linearInterpolation = true; return {}; },
+               [](const O& o) -> std::string { return o.linearInterpolation ? "on" : ""; },
+               [](const S& s) -> std::string { return s.linearInterpolation ? "on" : "off"; }});
   t.push_back({"adaptive-rays", OptionType::Flag, "", 0, 0, false, "",
                "Trace a quarter of a texel's rays first and the rest only where they disagree (hemisphere "
                "sampler only).",
@@ -234,6 +240,18 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) -> std::string { return o.staticShadowRays ? "rays" : ""; },
                [](const S& s) -> std::string { return s.staticShadowRays ? "rays" : "map"; }});
+  t.push_back({"instancing", OptionType::Choice, "on|off", 0, 0, false, "on|off",
+               "Trace a mesh that several static instances place as one shared ray-tracing sub-scene under each "
+               "instance's transform, or (off) copy every instance's triangles into one world-space scene; the "
+               "results differ only at float rounding (docs/bake.md \"Instancing\"). Default: on.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "on") o.instancing = true;
+                 else if (v == "off") o.instancing = false;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.instancing ? "" : "off"; },
+               nullptr});
   t.push_back({"probe-spacing", OptionType::Number, "M", 0, 1000, true, "",
                "Metres between probes: of the default volume around probe-lit and dynamic content and, when "
                "given, of the volumes in extras.glim.probes too. Unset: the default volume's spacing comes "
@@ -301,6 +319,20 @@ std::vector<BakeOptionSpec> makeTable() {
                [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkNumber(sp, v, o.lightmapMinWidth); },
                [](const O& o) { return numGiven(o.lightmapMinWidth, -1.0); },
                [](const S& s) { return num(s.lightmapMinWidth); }});
+  // Seams (docs/bake.md "Seams").
+  t.push_back({"seam-stitch", OptionType::Choice, "on|off", 0, 0, false, "on|off",
+               "Stitch chart seams: where a smooth surface is cut into two lightmap charts, the texels on both "
+               "sides are solved by least squares (after the radiosity, and again in the encoded codes) so that "
+               "the two lookups of a seam point agree and no seam shows; hard edges are left alone "
+               "(docs/bake.md \"Seams\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "on") o.seamStitch = true;
+                 else if (v == "off") o.seamStitch = false;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.seamStitch ? "" : "off"; },
+               [](const S& s) -> std::string { return s.seamStitch ? "on" : "off"; }});
   t.push_back({"effect", OptionType::List, "NAME=auto|on|off", 0, 0, false, "",
                "Force an effect on or off whatever the scene calls for (repeatable). NAME: emissive-pass, "
                "direct-light, bounces, lightmap, static-shadow, probes, skin, environment.",
@@ -351,6 +383,29 @@ std::vector<BakeOptionSpec> makeTable() {
                  return {};
                },
                [](const O& o) { return o.dumpDir; },
+               nullptr});
+  t.push_back({"work-dir", OptionType::Text, "DIR", 0, 0, false, "",
+               "Bake through the distributed protocol in DIR (docs/distributed.md): every step's results are "
+               "kept there, a bake that was killed goes on from them (--resume), and a bake run again redoes only "
+               "the steps whose inputs changed. The levels are the same bytes as without it.",
+               [](O& o, const std::string& v, const BakeOptionSpec&) -> Status {
+                 if (v.empty()) return makeError("a directory");
+                 o.workDir = v;
+                 return {};
+               },
+               [](const O& o) { return o.workDir; },
+               nullptr});
+  t.push_back({"shards", OptionType::Int, "N", 1, 1024, false, "",
+               "With --work-dir: split every capture step into N shards, each run by a worker process of its "
+               "own on this machine (Slurm and Kubernetes run the same steps: docs/distributed.md).",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.shards); },
+               [](const O& o) { return intGiven(o.shards, 0); },
+               nullptr});
+  t.push_back({"resume", OptionType::Flag, "", 0, 0, false, "",
+               "With --work-dir: continue the bake in DIR after its driver was killed; refused when DIR holds "
+               "another bake (other scene, outputs or options).",
+               [](O& o, const std::string&, const BakeOptionSpec&) -> Status { o.resume = true; return {}; },
+               [](const O& o) -> std::string { return o.resume ? "on" : ""; },
                nullptr});
   return t;
 }

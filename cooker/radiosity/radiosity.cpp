@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
-#include <thread>
 
+#include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/direct_light.h"
 #include "cooker/radiosity/sky.h"
@@ -22,22 +22,8 @@ namespace {
 
 constexpr float kInvPi = 0.318309886183790672f;
 
-// Runs fn(chunk, begin, end) over `count` items split into contiguous chunks, one thread per
-// chunk (threadOption 0 = all cores; small counts run on the calling thread). Callers merge
-// per-chunk results in chunk order, so what they compute does not depend on the thread count.
-template <class Fn>
-void runChunks(size_t count, int threadOption, const Fn& fn) {
-  size_t threads = threadOption > 0 ? size_t(threadOption) : std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min(threads, std::max<size_t>(1, count / 4096));
-  if (threads <= 1) {
-    fn(size_t(0), size_t(0), count);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] { fn(t, count * t / threads, count * (t + 1) / threads); });
-  for (std::thread& th : pool) th.join();
-}
+// Texels per chunk of the parallel loops over bake points (cooker/parallel/parallel_for.h).
+constexpr size_t kPointChunk = 4096;
 
 // The bake points: valid lightmap texels, then vertices of static meshes without a lightmap.
 struct BakePoints {
@@ -60,7 +46,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   b.pointOfTexel.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
     const TexelPage& page = texels.pages[pg];
-    b.pointOfTexel[pg].assign(page.texels.size(), -1);
+    assignPageBuffer(b.pointOfTexel[pg], page.texels.size(), -1L);
     for (size_t i = 0; i < page.texels.size(); ++i) {
       const LightmapTexel& t = page.texels[i];
       if (!t.valid()) continue;
@@ -76,7 +62,7 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   }
   b.texelCount = b.points.size();
   b.materials.resize(b.texelCount);
-  runChunks(b.texelCount, threads, [&](size_t, size_t begin, size_t end) {
+  parallelFor(b.texelCount, kPointChunk, threads, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const LightmapTexel& t = texels.pages[size_t(b.texelOf[i].first)].texels[b.texelOf[i].second];
       b.materials[i] = surfaceMaterialAt(scene, scene.instances[size_t(t.instance)].mesh, t.primitive, t.triangle,
@@ -126,30 +112,50 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
 // normals continue the surface — and when their SH agree within the threshold.
 enum class Refine { No, Geometry, Value };  // interpolate; capture: chart edge or hole; capture: neighbours disagree
 
+struct InterpolationRules {
+  float threshold = 0.0f;
+  double floorL0 = 0.0;
+  // RadiosityOptions::linearInterpolationTest: where every pair of the set has its two outer
+  // points 3 steps out in the chart, test that the 4 points lie on a line instead of the spread.
+  bool linearTest = false;
+};
+
+// The point of the texel at page coordinates c when it continues texel point i's chart (same
+// instance, normals within ~25°, at most 1.5 × the nominal distance away); -1 otherwise.
+long chartNeighbour(const BakePoints& b, const TexelSet& texels, size_t i, glm::ivec2 c) {
+  const auto [pg, ti] = b.texelOf[i];
+  const TexelPage& page = texels.pages[size_t(pg)];
+  if (c.x < 0 || c.y < 0 || c.x >= page.size || c.y >= page.size) return -1;
+  const size_t ci = size_t(c.y) * size_t(page.size) + size_t(c.x);
+  const long j = b.pointOfTexel[size_t(pg)][ci];
+  if (j < 0) return -1;  // a hole or the chart's edge
+  const LightmapTexel& t = page.texels[ti];
+  const LightmapTexel& n = page.texels[ci];
+  if (n.instance != t.instance) return -1;
+  if (glm::dot(n.geometricNormal, t.geometricNormal) < 0.9f || glm::dot(n.normal, t.normal) < 0.9f) return -1;
+  const glm::ivec2 d = c - glm::ivec2(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
+  const float nominal = b.texelSpacing[i] * std::sqrt(float(d.x * d.x + d.y * d.y));
+  if (glm::length(n.position - t.position) > 1.5f * nominal) return -1;  // another chart, folded UVs
+  return j;
+}
+
 Refine canInterpolate(const BakePoints& b, const TexelSet& texels, const std::vector<math::Sh1Rgb>& sh, size_t i,
-                    const glm::ivec2* corners, int count, int step, float threshold, double floorL0) {
+                      const glm::ivec2* corners, int count, int step, const InterpolationRules& rules) {
   const auto [pg, ti] = b.texelOf[i];
   const TexelPage& page = texels.pages[size_t(pg)];
   const LightmapTexel& t = page.texels[ti];
   const float spacing = b.texelSpacing[i];
-  if (!(threshold > 0.0f)) return Refine::Value;
+  if (!(rules.threshold > 0.0f)) return Refine::Value;
   if (!(spacing > 0.0f)) return Refine::Geometry;
   glm::vec3 mid(0.0f);
   std::array<float, 4> lo{}, hi{};
+  std::array<long, 4> at{};
   double meanL0 = 0.0;
   for (int k = 0; k < count; ++k) {
-    const glm::ivec2 c = corners[k];
-    if (c.x < 0 || c.y < 0 || c.x >= page.size || c.y >= page.size) return Refine::Geometry;
-    const size_t ci = size_t(c.y) * size_t(page.size) + size_t(c.x);
-    const long j = b.pointOfTexel[size_t(pg)][ci];
-    if (j < 0) return Refine::Geometry;  // a hole or the chart's edge
-    const LightmapTexel& n = page.texels[ci];
-    if (n.instance != t.instance) return Refine::Geometry;
-    if (glm::dot(n.geometricNormal, t.geometricNormal) < 0.9f || glm::dot(n.normal, t.normal) < 0.9f) return Refine::Geometry;
-    const glm::ivec2 d = c - glm::ivec2(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
-    const float nominal = spacing * std::sqrt(float(d.x * d.x + d.y * d.y));
-    if (glm::length(n.position - t.position) > 1.5f * nominal) return Refine::Geometry;  // another chart, folded UVs
-    mid += n.position;
+    const long j = chartNeighbour(b, texels, i, corners[k]);
+    if (j < 0) return Refine::Geometry;
+    at[size_t(k)] = j;
+    mid += texels.pages[size_t(pg)].texels[size_t(corners[k].y) * size_t(page.size) + size_t(corners[k].x)].position;
     for (int c4 = 0; c4 < 4; ++c4) {
       const float l = math::luma(sh[size_t(j)].c[size_t(c4)]);
       lo[size_t(c4)] = k == 0 ? l : std::min(lo[size_t(c4)], l);
@@ -159,9 +165,38 @@ Refine canInterpolate(const BakePoints& b, const TexelSet& texels, const std::ve
   }
   // The texel must lie where its neighbours' midpoint is: the chart continues across it.
   if (glm::length(mid / float(count) - t.position) > 0.25f * spacing * float(step)) return Refine::Geometry;
-  const double ref = std::max(meanL0 / count, floorL0);
+  const double ref = std::max(meanL0 / count, rules.floorL0);
+  if (rules.linearTest && (count == 2 || count == 4)) {
+    // Pairs through the texel: (0, 1) for 2; the diagonals (0, 3) and (1, 2) of the 4 corners.
+    const int pairs = count == 2 ? 1 : 2;
+    const int pairA[2] = {0, 1}, pairB[2] = {count == 2 ? 1 : 3, 2};
+    const glm::ivec2 p(int(ti % size_t(page.size)), int(ti / size_t(page.size)));
+    std::array<std::array<long, 4>, 2> line{};
+    bool all = true;
+    for (int q = 0; q < pairs && all; ++q) {
+      const glm::ivec2 d = corners[pairB[q]] - p;  // the pair is p − d, p + d
+      const long outA = chartNeighbour(b, texels, i, p - 3 * d), outB = chartNeighbour(b, texels, i, p + 3 * d);
+      all = outA >= 0 && outB >= 0;
+      line[size_t(q)] = {outA, at[size_t(pairA[q])], at[size_t(pairB[q])], outB};
+    }
+    if (all) {
+      // Least-squares line through the 4 points at x = −3, −1, 1, 3; every residual below
+      // threshold/2 × L0 (a step between the pair leaves 0.3 of its height, a gradient none).
+      const double limit = 0.5 * double(rules.threshold) * ref;
+      for (int q = 0; q < pairs; ++q)
+        for (int c4 = 0; c4 < 4; ++c4) {
+          double f[4];
+          for (int k = 0; k < 4; ++k) f[k] = double(math::luma(sh[size_t(line[size_t(q)][size_t(k)])].c[size_t(c4)]));
+          const double m = 0.25 * (f[0] + f[1] + f[2] + f[3]), slope = (-3.0 * f[0] - f[1] + f[2] + 3.0 * f[3]) / 20.0;
+          const double x[4] = {-3.0, -1.0, 1.0, 3.0};
+          for (int k = 0; k < 4; ++k)
+            if (!(std::abs(f[k] - m - slope * x[k]) < limit)) return Refine::Value;
+        }
+      return Refine::No;
+    }
+  }
   for (int c4 = 0; c4 < 4; ++c4)
-    if (!(double(hi[size_t(c4)] - lo[size_t(c4)]) < double(threshold) * ref)) return Refine::Value;
+    if (!(double(hi[size_t(c4)] - lo[size_t(c4)]) < double(rules.threshold) * ref)) return Refine::Value;
   return Refine::No;
 }
 
@@ -174,13 +209,22 @@ struct AdaptiveResult {
   size_t earlyStops = 0;
 };
 
+struct InterpolationSettings {
+  int passes = 0;
+  float threshold = 0.0f;
+  bool oneSided = false;
+  bool linearTest = false;  // RadiosityOptions::linearInterpolationTest
+};
+
 // Captures every bake point, or (interpolation on) the coarse grid of every page and then,
 // level by level, only the texels whose neighbours disagree or belong to another chart.
 // Every decision reads values of coarser levels only, so the result depends neither on
 // the thread count nor on the order of texels within a level.
 AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints& b, const TexelSet& texels,
-                               const RadianceFn& shader, const CaptureOptions& co, int passes, float threshold,
-                               bool oneSided) {
+                               const RadianceFn& shader, const CaptureOptions& co, const InterpolationSettings& is) {
+  const int passes = is.passes;
+  const float threshold = is.threshold;
+  const bool oneSided = is.oneSided;
   AdaptiveResult out;
   if (passes <= 0) {
     CaptureResult r = capture.capture(b.points, shader, co);
@@ -247,6 +291,10 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
     std::array<glm::ivec2, 4> corners;
     int count;
   };
+  InterpolationRules rules;
+  rules.threshold = threshold;
+  rules.floorL0 = floorL0;
+  rules.linearTest = is.linearTest;
   for (int step = coarse / 2; step >= 1; step /= 2) {
     for (int phase = oneSided ? 1 : 0; phase <= (oneSided ? 2 : 0); ++phase) {
       // Decided in parallel over contiguous texel ranges, merged in texel order.
@@ -255,9 +303,8 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
         std::vector<size_t> capture;
         size_t atEdges = 0, byValue = 0;
       };
-      std::vector<Decisions> parts(std::max(1, co.threads > 0 ? co.threads : int(std::thread::hardware_concurrency())));
-      runChunks(b.texelCount, int(parts.size()), [&](size_t chunk, size_t begin, size_t end) {
-        Decisions& d = parts[chunk];
+      const std::vector<Decisions> parts = mapChunks(b.texelCount, kPointChunk, co.threads, [&](size_t begin, size_t end) {
+        Decisions d;
         for (size_t i = begin; i < end; ++i) {
           const glm::ivec2 p = coords(i);
           if (p.x % step || p.y % step) continue;
@@ -300,8 +347,7 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
           Refine why = Refine::Geometry;
           int chosen = -1;
           for (int s = 0; s < candidates && chosen < 0; ++s) {
-            const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, threshold,
-                                            floorL0);
+            const Refine r = canInterpolate(b, texels, out.sh, i, sets[size_t(s)].data(), counts[size_t(s)], step, rules);
             if (r == Refine::No) {
               chosen = s;
             } else if (r == Refine::Value) {
@@ -316,6 +362,7 @@ AdaptiveResult captureAdaptive(const RadianceCapture& capture, const BakePoints&
             ++(why == Refine::Geometry ? d.atEdges : d.byValue);
           }
         }
+        return d;
       });
       std::vector<Choice> interpolate;
       for (const Decisions& d : parts) {
@@ -465,7 +512,6 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     return out;
   }
   const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
-  const int threadCount = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   CaptureOptions co;
   co.cubeResolution = options.cubeResolution;
   co.jitter = options.jitter;
@@ -508,6 +554,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   // share: of the first pass's rays (laterPassRays); 1 = as configured.
   auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters, double share) {
     auto start = std::chrono::steady_clock::now();
+    if (options.passStarts) options.passStarts(pass, lo, seesEmitters);
     CaptureOptions passOptions = co;
     if (share < 1.0) {
       if (co.sampler == CaptureSampler::Hemisphere) {
@@ -527,7 +574,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     passOptions.occlusionOnly = pass == 1 && !emissiveGeometry && scene.shapeLights.empty();
     const RadianceField field = passOptions.occlusionOnly
                                     ? RadianceField{}
-                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
+                                    : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     HitShader shader(scene, atlas, pts, field, seesEmitters);
     AdaptiveResult r;
     if (pass == 1 && !emissive) {
@@ -535,8 +582,12 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       r.sh.assign(pts.points.size(), math::Sh1Rgb{});
       r.capturedPoint.assign(pts.points.size(), 0);
     } else {
-      r = captureAdaptive(capture, pts, texels, shader, passOptions, options.interpolationPasses,
-                          options.interpolationThreshold, options.oneSidedInterpolation);
+      InterpolationSettings is;
+      is.passes = options.interpolationPasses;
+      is.threshold = options.interpolationThreshold;
+      is.oneSided = options.oneSidedInterpolation;
+      is.linearTest = options.linearInterpolationTest;
+      r = captureAdaptive(capture, pts, texels, shader, passOptions, is);
     }
     if (pass == 1 && hasLocal)
       for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);
@@ -548,13 +599,13 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     rep.refinedAtEdges = r.refinedAtEdges;
     rep.refinedByValue = r.refinedByValue;
     rep.earlyStops = r.earlyStops;
-    std::vector<std::vector<glm::vec3>> passE(size_t(atlas.pageCount));
+    std::vector<std::vector<glm::vec3>> passE(options.keepPassIrradiance ? size_t(atlas.pageCount) : 0);
     for (auto& page : passE) assignPageBuffer(page, pageTexels, glm::vec3(0.0f));
     for (size_t i = 0; i < pts.points.size(); ++i) {
       accumulated[i] += r.sh[i];
       prevE[i] = glm::max(math::shIrradiance(r.sh[i], pts.normals[i]), glm::vec3(0.0f));
       if (i < pts.texelCount) {
-        passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
+        if (options.keepPassIrradiance) passE[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = prevE[i];
         rep.energy += math::luma(prevE[i]);
       }
     }
@@ -738,11 +789,11 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
     }
     auto fin = std::make_shared<FinalLighting>();
-    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, threadCount);
+    fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     fin->points = std::move(pts);  // the bake is done with them
     out.final = std::move(fin);
   }
-  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, threadCount);
+  for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, options.threads);
   return out;
 }
 

@@ -1,4 +1,4 @@
-// Radiosity by cube-map capture, as the engine notes bake (DESIGN.md "Radiosity"):
+// Radiosity by cube-map capture (docs/bake.md "Passes"):
 //   pass 1 sees only emissive things — sky, emissive materials, sphere/box lights —
 //          plus the static point/spot lights' direct term (analytic);
 //   pass 2 sees surfaces lit by the analytic lights (with visibility) and by pass 1;
@@ -58,6 +58,11 @@ struct RadiosityOptions {
   // done, the two centres along the other axis — each pair under the same chart checks and
   // agreement test. Off = the full sets only (bit-identical to before).
   bool oneSidedInterpolation = false;
+  // Linear interpolation test (docs/bake.md "Adaptive interpolation"): where a pair's two
+  // outer neighbours 3 steps out are in the chart, accept the pair when the 4 values lie on a
+  // line (every least-squares residual below threshold/2 of L0) instead of when they are
+  // within the threshold of each other: gradients interpolate, steps and curvature do not.
+  bool linearInterpolationTest = false;
   // Adaptive ray count per texel (CaptureOptions::adaptiveRays; Hemisphere sampler only).
   bool adaptiveRays = false;
   float adaptiveTolerance = 0.01f;
@@ -71,8 +76,16 @@ struct RadiosityOptions {
   int threads = 0;
   float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)
   int dilationPasses = 4;
+  // Keep every pass's irradiance (LightmapLighting::passIrradiance: a page-sized buffer per
+  // pass, 12 bytes a texel each, for --dump); off leaves it empty.
+  bool keepPassIrradiance = true;
   // Progress of the pass in flight: (pass, points done, points in all); may be empty.
   std::function<void(int, size_t, size_t)> progress;
+  // Called as each pass begins, before its captures: the pass, every bake point's outgoing
+  // radiance that its captures see at hits, and whether they see the emitters (sky, shape
+  // lights). Everything a pass's captures depend on beyond the scene and their own points and
+  // options; cooker/distribute keys the pass's work files by it. May be empty.
+  std::function<void(int pass, const std::vector<glm::vec3>& lo, bool seesEmitters)> passStarts;
 };
 
 struct PassReport {
@@ -109,7 +122,8 @@ struct LightmapLighting {
   // [page][texel] 1 where the first pass captured the texel, 0 where it interpolated it (or the
   // texel is not valid); interpolation decides afresh in every pass.
   std::vector<std::vector<uint8_t>> captured;
-  // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and tests).
+  // [pass][page][texel]: irradiance along the texel normal from that pass alone (for --dump and
+  // tests); empty pages when RadiosityOptions::keepPassIrradiance is off.
   std::vector<std::vector<std::vector<glm::vec3>>> passIrradiance;
   std::vector<PassReport> passes;
   BounceTail tail;                 // bounceExtrapolation only

@@ -13,7 +13,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "../radiosity/bake_scenes.h"
+#include "tests/support/scene_builders.h"
 #include "cooker/atlas/atlas.h"
 #include "cooker/atlas/count_texels.h"
 #include "cooker/capture/embree_capture.h"

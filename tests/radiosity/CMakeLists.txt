@@ -1,2 +1,4 @@
-glim_add_test(test_radiosity test_radiosity.cpp)
+glim_add_test(test_radiosity radiosity_test.cpp LABELS bake)
 target_link_libraries(test_radiosity PRIVATE glim_radiosity)
+glim_add_test(test_radiosity_instancing instancing_test.cpp LABELS bake)
+target_link_libraries(test_radiosity_instancing PRIVATE glim_radiosity)

@@ -1,0 +1,2 @@
+glim_add_test(test_parallel parallel_for_test.cpp)
+target_link_libraries(test_parallel PRIVATE glim_parallel)
