@@ -506,8 +506,13 @@ std::string BakePlan::json(int indent) const {
       {"staticShadow", jsonString(s.staticShadowRays ? "rays" : "map")},
       {"probeSpacing", s.probeSpacing > 0.0f ? num(s.probeSpacing) : jsonString("auto")},
   };
-  if (!s.densitySource.empty()) kv.insert(kv.begin() + 12, {"density", jsonString(s.densitySource)});
-  if (s.lightmapBudget > 0.0) kv.insert(kv.begin() + 13, {"lightmapBudget", std::to_string(std::llround(s.lightmapBudget))});
+  {  // where the density came from, after it
+    auto at = kv.begin();
+    while (at != kv.end() && at->first != "texelsPerMeter") ++at;
+    if (at != kv.end()) ++at;
+    if (s.lightmapBudget > 0.0) at = kv.insert(at, {"lightmapBudget", std::to_string(std::llround(s.lightmapBudget))});
+    if (!s.densitySource.empty()) kv.insert(at, {"density", jsonString(s.densitySource)});
+  }
   if (s.probeBudget != 4096) kv.emplace_back("probeBudget", std::to_string(s.probeBudget));
   if (s.seed != 1) kv.emplace_back("seed", std::to_string(s.seed));
   if (!sky.empty()) kv.emplace_back("sky", jsonString(sky));
