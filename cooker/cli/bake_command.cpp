@@ -91,7 +91,8 @@ void printBakeReport(const std::string& outPath, const format::Level& level, con
                 sr.edges, sr.instances, sr.creases, sr.pairs, sr.skippedPairs, sr.texels, sr.maxTexelChange, sr.codeMoves,
                 sr.before.max, sr.after.max, sr.before.mean, sr.after.mean, sr.before.visible, sr.after.visible,
                 sr.before.maxTilted, sr.after.maxTilted, sr.seconds);
-  std::printf("  probes: %zu (%zu invalid) in %zu grid(s)\n", report.probes, report.invalidProbes, level.probeGrids.size());
+  std::printf("  probes: %zu (%zu invalid, %zu pushed out of geometry) in %zu grid(s)\n", report.probes,
+              report.invalidProbes, report.movedProbes, level.probeGrids.size());
   std::printf("  luma range %.4g, clipped texels %zu (L0) %zu (L1)\n", double(report.maxLuma), report.clippedL0,
               report.clippedL1);
   for (const auto& n : report.notes) std::printf("  note: %s\n", n.c_str());

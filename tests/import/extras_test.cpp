@@ -216,7 +216,7 @@ TEST(GlimExtras, LightmapAndUnwrapOnMeshesAndNodes) {
   EXPECT_EQ(lighting[0]["lighting"], "lightmap");
   EXPECT_NE(lighting[0]["reason"].get<std::string>().find("authored lightmap UVs (TEXCOORD_1): lightmapped"), std::string::npos)
       << lighting[0]["reason"];
-  cli = runGlimcook("inspect " + writeQuad(dir, q) + " --lightmap-min-texels 100");
+  cli = runGlimcook("inspect " + writeQuad(dir, q) + " --lightmap-min-texels 100 --texels-per-meter 4");
   ASSERT_EQ(cli.exitCode, 0) << cli.output;
   EXPECT_NE(cli.output.find("probes - small: 1 m² (16 texels at 4 texels/m)"), std::string::npos) << cli.output;
   EXPECT_EQ(runGlimcook("inspect " + writeQuad(dir, q) + " --unwrap sometimes").exitCode, 1);
@@ -235,6 +235,33 @@ TEST(GlimExtras, UnknownNamesWarn) {
   const auto s = importOk(dir, q);
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("/scenes/0/extras/glim/skyy"), std::string::npos) << s.warnings[0];
+}
+
+}  // namespace
+}  // namespace glim::test
+
+namespace glim::test {
+namespace {
+
+TEST(GlimExtras, NodeTexelsPerMeterIsTheInstancesDensity) {
+  TempDir dir;
+  auto q = makeQuad();
+  q.doc["nodes"][0]["extras"]["glim"] = json::parse(R"({"texelsPerMeter": 32})");
+  const auto s = importOk(dir, q);
+  ASSERT_EQ(s.instances.size(), 1u);
+  EXPECT_EQ(s.instances[0].texelsPerMeter, std::optional<float>(32.0f));
+  EXPECT_TRUE(s.warnings.empty());
+  // glimcook inspect judges the instance at its own density, whatever the bake's.
+  auto cli = runGlimcook("inspect " + writeQuad(dir, q) + " --texels-per-meter 2");
+  ASSERT_EQ(cli.exitCode, 0) << cli.output;
+  EXPECT_NE(cli.output.find("1 m² (1024 texels at 32 texels/m (the node's extras.glim.texelsPerMeter))"), std::string::npos)
+      << cli.output;
+  q = makeQuad();
+  q.doc["nodes"][0]["extras"]["glim"] = json::parse(R"({"texelsPerMeter": -1})");
+  EXPECT_NE(importError(dir, q).find("quad.gltf: /nodes/0/extras/glim/texelsPerMeter: must be positive"), std::string::npos);
+  q = makeQuad();
+  q.doc["nodes"][0]["extras"]["glim"] = json::parse(R"({"texelsPerMeter": 1e6})");
+  EXPECT_NE(importError(dir, q).find("/nodes/0/extras/glim/texelsPerMeter: must be at most 10000"), std::string::npos);
 }
 
 }  // namespace
