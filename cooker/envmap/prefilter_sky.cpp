@@ -6,6 +6,7 @@
 
 #include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/sky.h"
+#include "runtime/math/brdf.h"
 #include "runtime/math/environment.h"
 #include "runtime/math/octahedral.h"
 
@@ -50,14 +51,16 @@ std::vector<LobeSample> lobeSamples(float roughness, uint32_t count) {
   return out;
 }
 
-glm::dvec3 radiance(const cook::Sky& sky, const glm::dvec3& d) {
-  const glm::vec3 c = cook::skyRadiance(sky, glm::vec3(d));
+template <class Source>
+glm::dvec3 radiance(const Source& source, const glm::dvec3& d) {
+  const glm::vec3 c = source(glm::vec3(d));
   glm::dvec3 out;
   for (int k = 0; k < 3; ++k) out[k] = std::isfinite(c[k]) && c[k] > 0.0f ? double(c[k]) : 0.0;
   return out;
 }
 
-glm::vec3 mirrorTexel(const cook::Sky& sky, uint32_t i, uint32_t j, uint32_t size, uint32_t n) {
+template <class Source>
+glm::vec3 mirrorTexel(const Source& sky, uint32_t i, uint32_t j, uint32_t size, uint32_t n) {
   glm::dvec3 sum(0.0);
   const float s = float(size);
   for (uint32_t sy = 0; sy < n; ++sy) {
@@ -70,7 +73,8 @@ glm::vec3 mirrorTexel(const cook::Sky& sky, uint32_t i, uint32_t j, uint32_t siz
   return glm::vec3(sum / double(n * n));
 }
 
-glm::vec3 lobeTexel(const cook::Sky& sky, const glm::vec3& nf, const std::vector<LobeSample>& lobe) {
+template <class Source>
+glm::vec3 lobeTexel(const Source& sky, const glm::vec3& nf, const std::vector<LobeSample>& lobe) {
   const glm::dvec3 n(nf);
   glm::dvec3 t, b;
   basis(n, t, b);
@@ -87,12 +91,7 @@ glm::vec3 lobeTexel(const cook::Sky& sky, const glm::vec3& nf, const std::vector
 
 }  // namespace
 
-float ggxD(float nDotH, float alpha) {
-  const double a2 = double(alpha) * double(alpha);
-  const double c = std::clamp(double(nDotH), 0.0, 1.0);
-  const double d = c * c * (a2 - 1.0) + 1.0;
-  return float(a2 / (kPi * d * d));
-}
+float ggxD(float nDotH, float alpha) { return math::ggxD(nDotH, alpha); }
 
 glm::vec2 hammersley(uint32_t i, uint32_t n) {
   uint32_t bits = i;
@@ -129,7 +128,10 @@ Status validateEnvironmentOptions(const EnvironmentOptions& o) {
   return {};
 }
 
-Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const EnvironmentOptions& o) {
+namespace {
+
+template <class Source>
+Result<std::vector<glm::vec3>> prefilter(const Source& sky, const EnvironmentOptions& o) {
   if (auto st = validateEnvironmentOptions(o); !st) return st.error();
   const uint32_t s = o.size;
   const auto levels = static_cast<uint32_t>(o.roughness.size());
@@ -153,19 +155,98 @@ Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const 
   return out;
 }
 
-Result<format::Environment> prefilterSky(const cook::Sky& sky, const EnvironmentOptions& o) {
-  auto radianceOf = prefilterSkyRadiance(sky, o);
-  if (!radianceOf) return radianceOf.error();
+}  // namespace
+
+Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const EnvironmentOptions& o) {
+  return prefilter([&sky](const glm::vec3& d) { return cook::skyRadiance(sky, d); }, o);
+}
+
+// Solid angle of texel (i, j) of an octahedral level of side s (8 × 8 small quads).
+double texelSolidAngle(uint32_t i, uint32_t j, uint32_t s) {
+  constexpr int kSub = 8;
+  auto dir = [&](double x, double y) {
+    return glm::dvec3(math::octDecode(glm::vec2(float(x / double(s) * 2.0 - 1.0), float(y / double(s) * 2.0 - 1.0))));
+  };
+  double sum = 0.0;
+  for (int b = 0; b < kSub; ++b)
+    for (int a = 0; a < kSub; ++a) {
+      const double x0 = double(i) + double(a) / kSub, x1 = double(i) + double(a + 1) / kSub;
+      const double y0 = double(j) + double(b) / kSub, y1 = double(j) + double(b + 1) / kSub;
+      const glm::dvec3 p00 = dir(x0, y0), p10 = dir(x1, y0), p01 = dir(x0, y1), p11 = dir(x1, y1);
+      sum += 0.5 * glm::length(glm::cross(p11 - p00, p01 - p10));
+    }
+  return sum;
+}
+
+Result<std::vector<glm::vec3>> prefilterRadiance(const RadianceOfDirection& source, const EnvironmentOptions& o,
+                                                 const std::vector<DeltaLight>& deltas) {
+  // No source: the deltas alone (the estimator would average zeros).
+  auto out = source ? prefilter(source, o) : Result<std::vector<glm::vec3>>(std::vector<glm::vec3>());
+  if (!out) return out;
+  if (!source) {
+    if (auto st = validateEnvironmentOptions(o); !st) return st.error();
+    out->assign(size_t{o.size} * o.size * o.roughness.size(), glm::vec3(0.0f));
+  }
+  if (deltas.empty()) return out;
+  const uint32_t s = o.size;
+  std::vector<double> solidAngle(size_t{s} * s);
+  cook::parallelFor(size_t{s}, 1, o.threads, [&](size_t begin, size_t end) {
+    for (uint32_t j = uint32_t(begin); j < uint32_t(end); ++j)
+      for (uint32_t i = 0; i < s; ++i) solidAngle[size_t{j} * s + i] = texelSolidAngle(i, j, s);
+  });
+  for (uint32_t k = 0; k < uint32_t(o.roughness.size()); ++k) {
+    glm::vec3* level = &(*out)[size_t{k} * s * s];
+    if (k == 0 || o.roughness[k] == 0.0f) {
+      for (const DeltaLight& d : deltas) {
+        const glm::vec2 p = math::octEncode(d.direction);
+        const uint32_t i = uint32_t(std::clamp(int((p.x * 0.5f + 0.5f) * float(s)), 0, int(s) - 1));
+        const uint32_t j = uint32_t(std::clamp(int((p.y * 0.5f + 0.5f) * float(s)), 0, int(s) - 1));
+        level[size_t{j} * s + i] += d.irradiance / float(solidAngle[size_t{j} * s + i]);
+      }
+      continue;
+    }
+    // The lobe at least two texels wide (alpha ≥ 2/size), and its texels normalised to hold the
+    // delta's irradiance exactly (Σ P·Ω = E: the continuous lobe's integral over r is E at
+    // every roughness, E·(n·l)/π at roughness 1), so that no level gains or loses the light to
+    // where the lobe falls between texel centres.
+    const float alpha = std::max(o.roughness[k] * o.roughness[k], 2.0f / float(s));
+    for (const DeltaLight& d : deltas) {
+      std::vector<double> weight(size_t{s} * s, 0.0);
+      double sum = 0.0;
+      for (uint32_t j = 0; j < s; ++j)
+        for (uint32_t i = 0; i < s; ++i) {
+          const glm::vec3 n = math::environmentTexelDirection(i, j, s);
+          const float nl = glm::dot(n, d.direction);
+          if (!(nl > 0.0f)) continue;
+          const glm::vec3 h = glm::normalize(n + d.direction);
+          const double w = double(nl) * double(math::ggxD(glm::dot(n, h), alpha));
+          weight[size_t{j} * s + i] = w;
+          sum += w * solidAngle[size_t{j} * s + i];
+        }
+      if (!(sum > 0.0)) continue;
+      for (size_t t = 0; t < weight.size(); ++t) level[t] += d.irradiance * float(weight[t] / sum);
+    }
+  }
+  return out;
+}
+
+format::Environment encodeEnvironment(const std::vector<glm::vec3>& radianceOf, const EnvironmentOptions& o) {
   float peak = 0.0f;
-  for (const glm::vec3& c : *radianceOf) peak = std::max({peak, c.r, c.g, c.b});
+  for (const glm::vec3& c : radianceOf) peak = std::max({peak, c.r, c.g, c.b});
   format::Environment env;
   env.size = o.size;
   env.levelCount = static_cast<uint32_t>(o.roughness.size());
   env.roughness = o.roughness;
   env.rgbmRange = math::rgbmRangeFor(peak);
-  env.rgba.resize(radianceOf->size() * 4);
-  for (size_t t = 0; t < radianceOf->size(); ++t) math::encodeRgbm((*radianceOf)[t], env.rgbmRange, &env.rgba[t * 4]);
+  env.rgba.resize(radianceOf.size() * 4);
+  for (size_t t = 0; t < radianceOf.size(); ++t) math::encodeRgbm(radianceOf[t], env.rgbmRange, &env.rgba[t * 4]);
   return env;
+}
+
+Result<format::Environment> prefilterSky(const cook::Sky& sky, const EnvironmentOptions& o) {
+  auto radianceOf = prefilterSkyRadiance(sky, o);
+  if (!radianceOf) return radianceOf.error();
+  return encodeEnvironment(*radianceOf, o);
 }
 
 }  // namespace glim::envmap

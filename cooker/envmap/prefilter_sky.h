@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "cooker/import/scene.h"
@@ -41,8 +42,27 @@ Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const 
 // power-of-two range that holds its maximum (at least 1).
 Result<format::Environment> prefilterSky(const cook::Sky& sky, const EnvironmentOptions& options);
 
+// The same levels of any environment given as radiance per direction (the radiosity's captured
+// environments for metals, cooker/radiosity/metal_environment.h): one estimator for both.
+using RadianceOfDirection = std::function<glm::vec3(const glm::vec3& direction)>;
+// A delta light in the environment (the sun, a point light seen from the capture): the
+// irradiance it gives a surface facing it, from `direction` (unit, towards the light). Level 0
+// holds it as irradiance / solid angle in the texel it falls in; the other levels add the
+// estimator's limit for a delta, ∝ (n·l)·D(h) with h = normalize(n + l), widened to at least two
+// texels (alpha ≥ 2/size) and normalised so that its texels hold E (Σ P·Ω = E).
+struct DeltaLight {
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};
+  glm::vec3 irradiance{0.0f};
+};
+// An empty `source` is black: the deltas alone.
+Result<std::vector<glm::vec3>> prefilterRadiance(const RadianceOfDirection& source, const EnvironmentOptions& options,
+                                                 const std::vector<DeltaLight>& deltas = {});
+
+// Prefiltered radiance (prefilterSkyRadiance's layout) encoded as prefilterSky stores it.
+format::Environment encodeEnvironment(const std::vector<glm::vec3>& radiance, const EnvironmentOptions& options);
+
 // Helpers shared with the tests.
-float ggxD(float nDotH, float alpha);                       // GGX normal distribution (Trowbridge-Reitz)
+float ggxD(float nDotH, float alpha);                       // math::ggxD (runtime/math/brdf.h)
 glm::vec2 hammersley(uint32_t i, uint32_t n);               // (i/n, radical inverse base 2 of i)
 
 }  // namespace glim::envmap
