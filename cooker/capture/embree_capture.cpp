@@ -221,6 +221,42 @@ class EmbreeCapture final : public RadianceCapture {
     return out;
   }
 
+  std::vector<glm::vec3> radianceAlong(const std::vector<TraceRay>& rays, const RadianceFn& radiance,
+                                       int threadCount) const override {
+    std::vector<glm::vec3> out(rays.size(), glm::vec3(0.0f));
+    parallelFor(rays.size(), kPointChunk, threadCount, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) {
+        const TraceRay& r = rays[i];
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        float tnear = 0.0f;
+        SurfaceHit hit;
+        // Back faces of the skipped instance are passed by tracing again beyond them (a few at most).
+        for (int attempt = 0; attempt < 64; ++attempt) {
+          RTCRayHit rh;
+          rh.ray.org_x = r.origin.x; rh.ray.org_y = r.origin.y; rh.ray.org_z = r.origin.z;
+          rh.ray.dir_x = r.direction.x; rh.ray.dir_y = r.direction.y; rh.ray.dir_z = r.direction.z;
+          rh.ray.tnear = tnear;
+          rh.ray.tfar = std::numeric_limits<float>::infinity();
+          rh.ray.mask = 0xFFFFFFFFu;
+          rh.ray.flags = 0;
+          rh.ray.time = 0.0f;
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+          rtcIntersect1(scene_, &context, &rh);
+          hit = describeHit(rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, r.origin,
+                            r.direction);
+          if (hit.kind != SurfaceHit::Kind::Mesh || hit.instance != r.skipInstance || r.skipInstance < 0 || !hit.backFace)
+            break;
+          tnear = rh.ray.tfar * (1.0f + 1e-5f) + 1e-5f;
+          hit = SurfaceHit{};
+        }
+        out[i] = radiance(hit, r.direction);
+      }
+    });
+    return out;
+  }
+
  private:
   static constexpr unsigned kOccluderMask = 1u;   // meshes
   static constexpr unsigned kEmitterMask = 2u;    // shape lights

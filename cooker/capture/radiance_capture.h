@@ -106,6 +106,15 @@ struct ShadowRay {
   float maxDistance = 1e30f;
 };
 
+// A ray for RadianceCapture::radianceAlong.
+struct TraceRay {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // unit
+  // Back faces of this Scene::instances index are passed through: a ray from inside a closed
+  // object (a metal's environment capture at its centre) sees out of it; its front faces stay.
+  int skipInstance = -1;
+};
+
 class RadianceCapture {
  public:
   virtual ~RadianceCapture() = default;
@@ -113,6 +122,17 @@ class RadianceCapture {
                                 const CaptureOptions& options) const = 0;
   // One byte per ray: 1 = blocked. Shape lights never block (they are emitters, not geometry).
   virtual std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int threads) const = 0;
+  // The radiance arriving along each ray: radiance(first hit, direction), or radiance(miss,
+  // direction); one value per ray, the same for any thread count. The metals' environment
+  // captures use it (cooker/radiosity/metal_environment.h). A backend that cannot trace single
+  // rays returns an empty vector (the bake then notes that metals reflect nothing).
+  virtual std::vector<glm::vec3> radianceAlong(const std::vector<TraceRay>& rays, const RadianceFn& radiance,
+                                               int threads) const {
+    (void)rays;
+    (void)radiance;
+    (void)threads;
+    return {};
+  }
 };
 
 }  // namespace glim::cook

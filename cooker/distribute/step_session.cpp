@@ -108,6 +108,11 @@ class StepSession::ShardCapture : public cook::RadianceCapture {
   std::vector<uint8_t> occluded(const std::vector<cook::ShadowRay>& rays, int threads) const override {
     return backend_->occluded(rays, threads);
   }
+  // The metals' environment captures: a few thousand rays a pass, traced on every replay.
+  std::vector<glm::vec3> radianceAlong(const std::vector<cook::TraceRay>& rays, const cook::RadianceFn& radiance,
+                                       int threads) const override {
+    return backend_->radianceAlong(rays, radiance, threads);
+  }
 
  private:
   StepSession& session_;
