@@ -306,6 +306,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     ro.forceEmissivePass = plan[Effect::EmissivePass].forced && plan.on(Effect::EmissivePass);
     ro.directLight = plan.on(Effect::DirectLight);
     ro.bouncesOn = plan.on(Effect::Bounces);
+    ro.metals = plan.on(Effect::Metals);
     report.sampler = st.sampler == CaptureSampler::Hemisphere
                          ? "hemisphere " + std::to_string(st.raysPerPoint) + " rays"
                          : std::string(st.jitter ? "jittered " : "") + "cube " + std::to_string(st.cubeResolution);

@@ -396,8 +396,9 @@ Result<BakePlan> planBake(const Scene& scene, const BakeOptions& options) {
   // Metals.
   if (plan.metallicMaterials > 0)
     decide(Effect::Metals, true, count(plan.metallicMaterials, "metallic material", "metallic materials") +
-                                     " in the static content: baked as diffuse reflectors with their base colour as "
-                                     "albedo (the interim; per-pass prefiltered captures are not built yet)");
+                                     " in the static content: each pass captures prefiltered environments on a 1 m grid "
+                                     "over every metallic instance, and the next pass's rays see the metals' specular "
+                                     "reflection of them (glossy dielectrics stay diffuse)");
   else
     decide(Effect::Metals, false, "no metallic material (metallicFactor > 0.5) in the static content");
   // Static shadow.

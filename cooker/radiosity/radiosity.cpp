@@ -11,10 +11,13 @@
 #include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/direct_light.h"
+#include "cooker/radiosity/metal_environment.h"
 #include "cooker/radiosity/sky.h"
 #include "cooker/radiosity/surface_material.h"
 #include "cooker/texels/page_buffer.h"
+#include "runtime/math/brdf.h"
 #include "runtime/math/color.h"
+#include "runtime/math/environment.h"
 
 namespace glim::cook {
 
@@ -39,9 +42,11 @@ struct BakePoints {
   // [page][texel] -> point index, -1 where the texel is not valid (interpolation's neighbours).
   std::vector<std::vector<long>> pointOfTexel;
   std::vector<float> texelSpacing;  // texel points: metres between neighbouring texels (1 / achieved density)
+  std::vector<uint8_t> metal;       // with metals: 1 where the point's primitive is metallic; empty without
 };
 
-BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels, int threads) {
+BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const TexelSet& texels, int threads,
+                        const MetalEnvironments* metals) {
   BakePoints b;
   b.pointOfTexel.resize(texels.pages.size());
   for (size_t pg = 0; pg < texels.pages.size(); ++pg) {
@@ -104,6 +109,24 @@ BakePoints gatherPoints(const Scene& scene, const AtlasLayout& atlas, const Texe
   }
   // Each point's jitter is seeded by its place in this list, whichever batch captures it.
   for (size_t i = 0; i < b.points.size(); ++i) b.points[i].sampleKey = uint64_t(i);
+  // Metals reflected specularly (RadiosityOptions::metals): their diffuse part is base × (1 − metallic).
+  if (metals) b.metal.assign(b.points.size(), 0);
+  if (metals)
+    for (size_t i = 0; i < b.points.size(); ++i) {
+      const int primitive = i < b.texelCount ? texels.pages[size_t(b.texelOf[i].first)].texels[b.texelOf[i].second].primitive
+                                             : -1;
+      bool metal = false;
+      if (i < b.texelCount) {
+        metal = metals->metallic(b.instanceOf[i], primitive);
+      } else {
+        const auto& bases = b.vertexBase[size_t(b.instanceOf[i])];
+        for (size_t pi = 0; pi < bases.size(); ++pi)
+          if (bases[pi] >= 0 && long(i) >= bases[pi]) metal = metals->metallic(b.instanceOf[i], int(pi));
+      }
+      if (!metal) continue;
+      b.metal[i] = 1;
+      b.materials[i].albedo = math::diffuseAlbedo(b.materials[i].albedo, b.materials[i].metallic);
+    }
   return b;
 }
 
@@ -412,11 +435,18 @@ RadianceField makeField(const BakePoints& b, const std::vector<glm::vec3>& lo, i
   return f;
 }
 
+// What a ray sees at a hit: the sky or a shape light (when the pass sees emitters), or the
+// outgoing radiance of the surface it hit, read from the field. With `metals`, a metallic
+// surface's field holds only its diffuse part (and, in pass 1, its emission), and the hit adds
+// its specular reflection of the environment the metal saw in the previous pass
+// (metalRadiance); `finalLighting` reads the sum of every pass's environment instead and adds
+// the metal's emission, which its final field leaves out.
 class HitShader {
  public:
   HitShader(const Scene& scene, const AtlasLayout& atlas, const BakePoints& points, const RadianceField& field,
-            bool emitters)
-      : scene_(scene), atlas_(atlas), points_(points), field_(field), emitters_(emitters) {}
+            bool emitters, const MetalEnvironments* metals = nullptr, bool finalLighting = false)
+      : scene_(scene), atlas_(atlas), points_(points), field_(field), emitters_(emitters), metals_(metals),
+        final_(finalLighting) {}
 
   glm::vec3 operator()(const SurfaceHit& hit, const glm::vec3& dir) const {
     switch (hit.kind) {
@@ -431,6 +461,13 @@ class HitShader {
       return glm::vec3(0.0f);  // the inside of a closed mesh: no light
     const uint32_t* idx = &prim.indices[size_t(hit.triangle) * 3];
     const float w0 = 1.0f - hit.barycentric.x - hit.barycentric.y, w1 = hit.barycentric.x, w2 = hit.barycentric.y;
+    if (metals_ && metals_->metallic(hit.instance, hit.primitive))
+      return metalRadiance(hit, dir, inst, prim, idx, glm::vec3(w0, w1, w2));
+    return fieldAt(hit, prim, idx, w0, w1, w2);
+  }
+
+ private:
+  glm::vec3 fieldAt(const SurfaceHit& hit, const Primitive& prim, const uint32_t* idx, float w0, float w1, float w2) const {
     int entry = atlas_.entryOfInstance[size_t(hit.instance)];
     if (entry >= 0) {
       const AtlasEntry& e = atlas_.entries[size_t(entry)];
@@ -443,7 +480,34 @@ class HitShader {
     return w0 * lo[size_t(base) + idx[0]] + w1 * lo[size_t(base) + idx[1]] + w2 * lo[size_t(base) + idx[2]];
   }
 
- private:
+  // A metal seen along dir: its diffuse part (the field) × (1 − specular albedo), plus the
+  // split-sum specular, F0·A + B (math::envBrdfApprox, as the runtime shades), × the
+  // prefiltered environment along the specular dominant direction at the hit's roughness.
+  // Per channel diffuse·(1 − s) + s ≤ 1: the hit never reflects more than it receives.
+  glm::vec3 metalRadiance(const SurfaceHit& hit, const glm::vec3& dir, const Instance& inst, const Primitive& prim,
+                          const uint32_t* idx, const glm::vec3& w) const {
+    const glm::vec3 diffuse = fieldAt(hit, prim, idx, w.x, w.y, w.z);
+    const int grid = metals_->gridOf(hit.instance);
+    if (!final_ && !metals_->hasCurrent()) return diffuse;  // pass 1: emission only, nothing reflected yet
+    const SurfaceMaterial m = surfaceMaterialAt(scene_, inst.mesh, hit.primitive, hit.triangle, w);
+    glm::vec3 n = hit.geometricNormal;
+    if (prim.normals.size() == prim.positions.size()) {
+      const glm::vec3 ns = glm::transpose(glm::inverse(glm::mat3(inst.transform))) *
+                           (w.x * prim.normals[idx[0]] + w.y * prim.normals[idx[1]] + w.z * prim.normals[idx[2]]);
+      const float len = glm::length(ns);
+      if (len > 0.0f && glm::dot(ns, hit.geometricNormal) > 0.0f) n = ns / len;
+    }
+    if (hit.backFace) n = -n;  // a double-sided metal seen from behind
+    const float nv = std::clamp(-glm::dot(n, dir), 0.0f, 1.0f);
+    const glm::vec2 ab = math::envBrdfApprox(nv, m.roughness);
+    const glm::vec3 spec =
+        glm::clamp(math::specularF0(m.albedo, m.metallic) * ab.x + ab.y, glm::vec3(0.0f), glm::vec3(1.0f));
+    const glm::vec3 r = math::specularDominantDirection(n, glm::reflect(dir, n), m.roughness);
+    glm::vec3 out = diffuse * (glm::vec3(1.0f) - spec) + spec * metals_->reflected(grid, hit.position, r, m.roughness, final_);
+    if (final_) out += m.emission;
+    return out;
+  }
+
   glm::vec3 bilinear(const std::vector<glm::vec3>& page, glm::vec2 p) const {
     const int n = field_.pageSize;
     float fx = std::floor(p.x), fy = std::floor(p.y);
@@ -462,6 +526,8 @@ class HitShader {
   const BakePoints& points_;
   const RadianceField& field_;
   bool emitters_;
+  const MetalEnvironments* metals_;
+  bool final_;
 };
 
 }  // namespace
@@ -469,9 +535,63 @@ class HitShader {
 struct FinalLighting {
   BakePoints points;
   RadianceField field;
+  std::shared_ptr<const MetalEnvironments> metals;  // null without metals
 };
 
 namespace {
+
+// sampleLights' directions and irradiance without its shadow rays: the metals' captures test
+// visibility themselves (through their own back faces, as their rays do).
+class Unoccluded final : public RadianceCapture {
+ public:
+  CaptureResult capture(const std::vector<CapturePoint>&, const RadianceFn&, const CaptureOptions&) const override { return {}; }
+  std::vector<uint8_t> occluded(const std::vector<ShadowRay>& rays, int) const override {
+    return std::vector<uint8_t>(rays.size(), 0);
+  }
+};
+
+// The sun and point/spot lights seen from every metal capture, as delta lights: the capture's
+// rays never see them (they are analytic), so each is added to its environment where a ray
+// from the capture towards it reaches it.
+struct MetalLights {
+  std::vector<std::vector<envmap::DeltaLight>> near, far;  // point/spot; the sun
+};
+MetalLights analyticLightsAt(const Scene& scene, const RadianceCapture& backend, const MetalEnvironments& metals,
+                             bool sun, bool local, int threads) {
+  const std::vector<glm::vec3> centres = metals.probeCentres();
+  std::vector<CapturePoint> at;
+  for (const glm::vec3& c : centres) at.push_back({c, glm::vec3(0.0f, 1.0f, 0.0f), true});
+  const auto samples = sampleLights(scene, Unoccluded{}, at, sun, local, 0.0f, threads);
+  std::vector<TraceRay> rays;
+  std::vector<float> distance;  // to the light (point/spot), ∞ for the sun
+  for (size_t k = 0; k < samples.size(); ++k)
+    for (const LightSample& l : samples[k]) {
+      rays.push_back({centres[k], l.direction, metals.instanceOfProbe(k)});
+      float d = std::numeric_limits<float>::infinity();
+      for (const PunctualLight& p : scene.lights)
+        if (p.type != PunctualType::Directional && glm::length(glm::normalize(p.position - centres[k]) - l.direction) < 1e-5f)
+          d = std::min(d, glm::length(p.position - centres[k]));
+      distance.push_back(d);
+    }
+  // x: how far the ray went before geometry stopped it (∞: nothing did; shape lights never block).
+  const std::vector<glm::vec3> reach = backend.radianceAlong(
+      rays,
+      [](const SurfaceHit& hit, const glm::vec3&) {
+        return glm::vec3(hit.kind == SurfaceHit::Kind::Mesh ? hit.distance : std::numeric_limits<float>::infinity());
+      },
+      threads);
+  MetalLights out;
+  out.near.resize(samples.size());
+  out.far.resize(samples.size());
+  size_t r = 0;
+  for (size_t k = 0; k < samples.size(); ++k)
+    for (const LightSample& l : samples[k]) {
+      if (r < reach.size() && reach[r].x >= distance[r])
+        (std::isinf(distance[r]) ? out.far : out.near)[k].push_back({l.direction, l.irradiance});
+      ++r;
+    }
+  return out;
+}
 
 bool hasEmissiveStaticGeometry(const Scene& scene) {
   for (const Instance& inst : scene.instances) {
@@ -506,12 +626,25 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   out.valid.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
   out.captured.assign(size_t(atlas.pageCount), std::vector<uint8_t>(pageTexels, 0));
 
-  BakePoints pts = gatherPoints(scene, atlas, texels, options.threads);
+  const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
+  // Metals (the plan's Effect::Metals): one prefiltered environment per metallic instance per pass.
+  std::shared_ptr<MetalEnvironments> metals;
+  if (options.metals) {
+    MetalEnvironmentOptions mo;
+    mo.threads = options.threads;
+    mo.normalOffset = offset;
+    mo.size = uint32_t(std::clamp(options.metalEnvironmentSize, 4, 256));
+    mo.captureSize = 2 * int(mo.size);
+    mo.probeSpacing = options.metalProbeSpacing;
+    metals = std::make_shared<MetalEnvironments>(scene, mo);
+    if (metals->empty()) metals.reset();
+  }
+  BakePoints pts = gatherPoints(scene, atlas, texels, options.threads, metals.get());
+
   if (pts.texelCount == 0) {
     out.notes.push_back("lightmap: skipped, no lightmapped texels");
     return out;
   }
-  const float offset = options.normalOffset > 0.0f ? options.normalOffset : defaultNormalOffset(scene);
   CaptureOptions co;
   co.cubeResolution = options.cubeResolution;
   co.jitter = options.jitter;
@@ -551,6 +684,9 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   std::deque<std::vector<math::Sh1Rgb>> recentSh;        // the last kTailPasses bounce passes
   constexpr size_t kTailPasses = 3;
 
+  // The analytic lights seen from every metal capture (RadiosityOptions::metals).
+  auto metalLights = [&]() { return analyticLightsAt(scene, capture, *metals, hasSun, hasLocal, options.threads); };
+
   // share: of the first pass's rays (laterPassRays); 1 = as configured.
   auto runPass = [&](int pass, const std::vector<glm::vec3>& lo, bool seesEmitters, double share) {
     auto start = std::chrono::steady_clock::now();
@@ -575,7 +711,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     const RadianceField field = passOptions.occlusionOnly
                                     ? RadianceField{}
                                     : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
-    HitShader shader(scene, atlas, pts, field, seesEmitters);
+    HitShader shader(scene, atlas, pts, field, seesEmitters, pass >= 2 ? metals.get() : nullptr);
     AdaptiveResult r;
     if (pass == 1 && !emissive) {
       // Only the point/spot lights' analytic term: nothing to capture.
@@ -591,6 +727,18 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     }
     if (pass == 1 && hasLocal)
       for (size_t i = 0; i < pts.points.size(); ++i) r.sh[i] += shFrom(localSamples[i]);
+    if (metals && (!(pass == 1 && !emissive) || (pass == 1 && (hasSun || hasLocal)))) {
+      // What this pass's captures saw, seen from every metal: the next pass reflects it. Pass 1's
+      // also holds the analytic lights (the sun, the point/spot lights), which no ray sees: their
+      // light reaches the points in pass 1 (local) or in pass 2's source (the sun's bounce), so
+      // pass 2 is where the metals reflect them too.
+      const bool occlusionOnly = passOptions.occlusionOnly;
+      const RadianceFn seen = [&shader, occlusionOnly](const SurfaceHit& hit, const glm::vec3& d) {
+        return occlusionOnly && hit.kind != SurfaceHit::Kind::Miss ? glm::vec3(0.0f) : shader(hit, d);
+      };
+      const MetalLights lights = pass == 1 ? metalLights() : MetalLights{};
+      r.rays += metals->capture(capture, seen, lights.near, lights.far);
+    }
     PassReport rep;
     rep.pass = pass;
     rep.rays = r.rays;
@@ -638,6 +786,12 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     out.notes.push_back(options.emissivePass
                             ? "pass 1: skipped, the scene has no sky, emissive surface, shape light or point/spot light"
                             : "pass 1: skipped, the plan leaves the emitters out");
+    // The sun alone: the metals' first environment is the sun's, which pass 2 reflects.
+    if (metals && hasSun) {
+      const MetalLights lights = metalLights();
+      out.rays += metals->capture(capture, [](const SurfaceHit&, const glm::vec3&) { return glm::vec3(0.0f); },
+                                  lights.near, lights.far);
+    }
   }
 
   // The tail of every (instance, channel) series from the bounce passes so far.
@@ -782,8 +936,15 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     for (size_t i = 0; i < pts.points.size(); ++i) {
       glm::vec3 e = glm::max(math::shIrradiance(accumulated[i], pts.normals[i]), glm::vec3(0.0f));
       if (hasSun) e += irradianceFrom(sunSamples[i], pts.normals[i]);
-      finalLo[i] = pts.materials[i].emission + pts.materials[i].albedo * kInvPi * e;
+      // A metal's final field is its diffuse part only: the hit adds its emission (HitShader).
+      const bool metal = !pts.metal.empty() && pts.metal[i];
+      finalLo[i] = (metal ? glm::vec3(0.0f) : pts.materials[i].emission) + pts.materials[i].albedo * kInvPi * e;
     }
+    if (metals)
+      out.notes.push_back(metals->supported()
+                              ? "metals: " + std::to_string(metals->instanceCount()) + " metallic instance(s) reflect " +
+                                    std::to_string(metals->probeCount()) + " prefiltered environment capture(s) each pass"
+                              : "metals: the capture backend traces no single rays; metals reflect nothing");
     for (size_t i = 0; i < pts.texelCount; ++i) {
       out.sh[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = accumulated[i];
       out.valid[size_t(pts.texelOf[i].first)][pts.texelOf[i].second] = 1;
@@ -791,6 +952,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     auto fin = std::make_shared<FinalLighting>();
     fin->field = makeField(pts, finalLo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     fin->points = std::move(pts);  // the bake is done with them
+    fin->metals = metals;
     out.final = std::move(fin);
   }
   for (size_t pg = 0; pg < out.sh.size(); ++pg) dilate(out.sh[pg], out.valid[pg], atlas.pageSize, options.dilationPasses, options.threads);
@@ -808,7 +970,7 @@ RadianceFn finalRadiance(const Scene& scene, const AtlasLayout& atlas, const Lig
     };
   }
   return [&scene, &atlas, fin](const SurfaceHit& hit, const glm::vec3& dir) {
-    return HitShader(scene, atlas, fin->points, fin->field, true)(hit, dir);
+    return HitShader(scene, atlas, fin->points, fin->field, true, fin->metals.get(), true)(hit, dir);
   };
 }
 

@@ -6,7 +6,8 @@
 // Each pass captures every valid lightmap texel (and every vertex of static meshes
 // without lightmap UVs, which are lit per vertex during the bake so that they bounce
 // light instead of showing black or glowing) and adds the result to the accumulated
-// incoming radiance. Hit points shade as Lo = Le + albedo/π · E.
+// incoming radiance. Hit points shade as Lo = Le + albedo/π · E; with RadiosityOptions::metals,
+// metallic ones add their specular reflection of the previous pass (metal_environment.h).
 #pragma once
 
 #include <functional>
@@ -72,6 +73,18 @@ struct RadiosityOptions {
   bool forceEmissivePass = false;
   bool directLight = true;
   bool bouncesOn = true;
+  // Effect::Metals: metallic surfaces (metallicFactor > 0.5) reflect specularly — each pass
+  // captures a prefiltered environment at every metallic instance's centre and the next pass's
+  // rays that hit the metal see its reflection of it (cooker/radiosity/metal_environment.h,
+  // docs/bake.md "Metals"). Off: the interim, metals are Lambertian with their base colour
+  // (bit for bit the bake before metals were reflected).
+  bool metals = false;
+  // Texels per side of each metal environment's prefiltered levels (captured at twice that):
+  // the reflection's angular resolution (docs/bake.md "Metals").
+  int metalEnvironmentSize = 64;
+  // Metres between a metallic instance's captures along each axis (at most 4 per axis; ≤ 0: one
+  // capture, at the centre of its bounds).
+  float metalProbeSpacing = 1.0f;
   uint32_t seed = 1;
   int threads = 0;
   float normalOffset = 0.0f;   // 0 = from the scene size (1e-5 of the diagonal, at least 1e-4 m)

@@ -17,14 +17,15 @@ glm::vec2 applyTransform(const TextureRef& ref, glm::vec2 uv) {
   return glm::vec2(c * scaled.x + s * scaled.y, -s * scaled.x + c * scaled.y) + t.offset;
 }
 
-// Bilinear, repeat-wrapped, sRGB-decoded sample (RGB) of an RGBA8 image.
-glm::vec3 sampleSrgb(const Image& img, glm::vec2 uv) {
+// Bilinear, repeat-wrapped sample (RGB) of an RGBA8 image, sRGB-decoded or linear.
+glm::vec3 sampleRgb(const Image& img, glm::vec2 uv, bool srgb) {
   float fx = uv.x * float(img.width) - 0.5f, fy = uv.y * float(img.height) - 0.5f;
   float x0f = std::floor(fx), y0f = std::floor(fy);
   float tx = fx - x0f, ty = fy - y0f;
   auto wrap = [](long v, int n) { long m = v % n; return int(m < 0 ? m + n : m); };
   auto texel = [&](long x, long y) {
     const uint8_t* p = &img.rgba[(size_t(wrap(y, img.height)) * size_t(img.width) + size_t(wrap(x, img.width))) * 4];
+    if (!srgb) return glm::vec3(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f);
     return glm::vec3(srgbToLinear(p[0] / 255.0f), srgbToLinear(p[1] / 255.0f), srgbToLinear(p[2] / 255.0f));
   };
   long x0 = long(x0f), y0 = long(y0f);
@@ -32,7 +33,7 @@ glm::vec3 sampleSrgb(const Image& img, glm::vec2 uv) {
 }
 
 glm::vec3 textureFactor(const Scene& scene, const TextureRef& ref, const Primitive& prim, const uint32_t* idx,
-                        const float* w, int count) {
+                        const float* w, int count, bool srgb = true) {
   if (!ref.valid() || size_t(ref.image) >= scene.images.size()) return glm::vec3(1.0f);
   const Image& img = scene.images[size_t(ref.image)];
   if (!img.loaded()) return glm::vec3(1.0f);
@@ -41,7 +42,7 @@ glm::vec3 textureFactor(const Scene& scene, const TextureRef& ref, const Primiti
   if (uvs.size() != prim.positions.size()) return glm::vec3(1.0f);
   glm::vec2 uv(0.0f);
   for (int k = 0; k < count; ++k) uv += w[k] * uvs[idx[k]];
-  return sampleSrgb(img, applyTransform(ref, uv));
+  return sampleRgb(img, applyTransform(ref, uv), srgb);
 }
 
 SurfaceMaterial evaluate(const Scene& scene, const Primitive& prim, const uint32_t* idx, const float* w, int count) {
@@ -53,6 +54,11 @@ SurfaceMaterial evaluate(const Scene& scene, const Primitive& prim, const uint32
   m.emission = mat.emissive;
   if (mat.emissive != glm::vec3(0.0f)) m.emission *= textureFactor(scene, mat.emissiveTexture, prim, idx, w, count);
   m.doubleSided = mat.doubleSided;
+  if (mat.metallicFactor > 0.5f) {
+    const glm::vec3 mr = textureFactor(scene, mat.metallicRoughnessTexture, prim, idx, w, count, /*srgb=*/false);
+    m.metallic = std::clamp(mat.metallicFactor * mr.b, 0.0f, 1.0f);
+    m.roughness = std::clamp(mat.roughnessFactor * mr.g, 0.0f, 1.0f);
+  }
   return m;
 }
 
