@@ -1,5 +1,5 @@
-// Metals in the radiosity passes (docs/bake.md "Metals"): one small environment capture per
-// metallic instance per pass, prefiltered with the GGX lobe like the sky's ENVM section
+// Metals in the radiosity passes (docs/bake.md "Metals"): small environment captures over each
+// metallic instance every pass, prefiltered with the GGX lobe like the sky's ENVM section
 // (cooker/envmap/prefilter_sky.h), so that what a ray hitting a metal returns in pass k is its
 // specular reflection of the light that arrived there in pass k−1, not a Lambertian response.
 //
