@@ -144,7 +144,9 @@ Result<std::vector<glm::vec3>> prefilter(const Source& sky, const EnvironmentOpt
       const uint32_t k = row / s, j = row % s;
       for (uint32_t i = 0; i < s; ++i) {
         glm::vec3& dst = out[size_t{row} * s + i];
-        if (k == 0 || o.roughness[k] == 0.0f) {
+        if (k < o.levelNeeded.size() && !o.levelNeeded[k]) {
+          dst = glm::vec3(0.0f);
+        } else if (k == 0 || o.roughness[k] == 0.0f) {
           dst = mirrorTexel(sky, i, j, s, o.supersamples);
         } else {
           dst = lobeTexel(sky, math::environmentTexelDirection(i, j, s), lobes[k]);
@@ -195,6 +197,7 @@ Result<std::vector<glm::vec3>> prefilterRadiance(const RadianceOfDirection& sour
       for (uint32_t i = 0; i < s; ++i) solidAngle[size_t{j} * s + i] = texelSolidAngle(i, j, s);
   });
   for (uint32_t k = 0; k < uint32_t(o.roughness.size()); ++k) {
+    if (k < o.levelNeeded.size() && !o.levelNeeded[k]) continue;
     glm::vec3* level = &(*out)[size_t{k} * s * s];
     if (k == 0 || o.roughness[k] == 0.0f) {
       for (const DeltaLight& d : deltas) {

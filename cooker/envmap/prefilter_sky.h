@@ -29,6 +29,9 @@ struct EnvironmentOptions {
   uint32_t ggxSamples = 2048;  // importance samples per texel of each level above 0
   uint32_t supersamples = 4;   // per side of a level-0 texel
   int threads = 0;             // 0: all cores; the output does not depend on it
+  // Levels to compute (empty: all); the others stay black. The metals' captures compute only
+  // the levels their materials' roughness reads.
+  std::vector<uint8_t> levelNeeded;
 };
 
 // Checks the options; the message names the option.

@@ -40,11 +40,18 @@ MetalEnvironments::MetalEnvironments(const Scene& scene, const MetalEnvironmentO
     const Mesh& mesh = scene.meshes[size_t(inst.mesh)];
     metallic_[ii].assign(mesh.primitives.size(), 0);
     Bounds metal;
+    float roughLo = 1.0f, roughHi = 0.0f;  // the metallic materials' roughness range
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
       const Primitive& prim = mesh.primitives[pi];
       const bool m = prim.material >= 0 && size_t(prim.material) < scene.materials.size() &&
                      isMetallicMaterial(scene.materials[size_t(prim.material)]);
       metallic_[ii][pi] = m ? 1 : 0;
+      if (m) {
+        const Material& mat = scene.materials[size_t(prim.material)];
+        const float hi = std::clamp(mat.roughnessFactor, 0.0f, 1.0f);
+        roughLo = std::min(roughLo, mat.metallicRoughnessTexture.valid() ? 0.0f : hi);  // a texture scales it down
+        roughHi = std::max(roughHi, hi);
+      }
       for (const glm::vec3& v : prim.positions) {
         const glm::vec3 w(inst.transform * glm::vec4(v, 1.0f));
         box.extend(w);
@@ -57,6 +64,14 @@ MetalEnvironments::MetalEnvironments(const Scene& scene, const MetalEnvironmentO
       g.lo = metal.min;
       g.hi = metal.max;
       g.first = probes_.size();
+      // The levels that bracket [roughLo, roughHi] (math::environmentLevel reads floor and floor + 1).
+      const std::vector<float>& ladder = options_.roughness;
+      g.levelNeeded.assign(ladder.size(), 0);
+      for (size_t l = 0; l < ladder.size(); ++l) {
+        const bool below = l + 1 < ladder.size() && ladder[l + 1] <= roughLo;
+        const bool above = l > 0 && ladder[l - 1] >= roughHi;
+        g.levelNeeded[l] = below || above ? 0 : 1;
+      }
       for (int k = 0; k < 3; ++k) {
         const float cells = options_.probeSpacing > 0.0f ? std::round((g.hi[k] - g.lo[k]) / options_.probeSpacing) : 1.0f;
         g.count[k] = std::clamp(int(cells), 1, std::max(1, options_.maxProbesPerAxis));
@@ -120,13 +135,51 @@ uint64_t MetalEnvironments::capture(const RadianceCapture& backend, const Radian
   eo.ggxSamples = options_.ggxSamples;
   eo.supersamples = 2;
   eo.threads = options_.threads;
+  // Filtered importance sampling (Křivánek & Colbert 2008): the wide lobes' few samples read a
+  // box-filtered copy of the capture (blurDivisor² raw texels each, about their spacing), so
+  // that a small bright source is not hit or missed by chance. Levels from `wideFrom` on.
+  const uint32_t levels = uint32_t(eo.roughness.size());
+  uint32_t wideFrom = levels;
+  for (uint32_t l = 1; l < levels; ++l)
+    if (eo.roughness[l] >= options_.wideRoughness) {
+      wideFrom = l;
+      break;
+    }
+  envmap::EnvironmentOptions narrow = eo, wide = eo;
+  narrow.roughness.assign(eo.roughness.begin(), eo.roughness.begin() + wideFrom);
+  wide.roughness.assign(1, 0.0f);
+  wide.roughness.insert(wide.roughness.end(), eo.roughness.begin() + wideFrom, eo.roughness.end());
+  wide.supersamples = 1;
+  const int nb = std::max(1, n / std::max(1, options_.blurDivisor));
+  const size_t levelTexels = size_t(eo.size) * eo.size;
   for (size_t k = 0; k < probes_.size(); ++k) {
     const glm::vec3* r = &raw[k * perProbe];
-    auto prefiltered = envmap::prefilterRadiance([r, n](const glm::vec3& d) { return rawLookup(r, n, d); }, eo,
-                                                 k < nearLights.size() ? nearLights[k] : std::vector<envmap::DeltaLight>{});
+    const std::vector<uint8_t>& needed = grids_[size_t(gridOf(probes_[k].instance))].levelNeeded;
+    narrow.levelNeeded.assign(needed.begin(), needed.begin() + wideFrom);
+    wide.levelNeeded.assign(1, 0);
+    wide.levelNeeded.insert(wide.levelNeeded.end(), needed.begin() + wideFrom, needed.end());
+    const bool anyWide = std::find(needed.begin() + wideFrom, needed.end(), uint8_t(1)) != needed.end();
+    const std::vector<envmap::DeltaLight> none, &lightsHere = k < nearLights.size() ? nearLights[k] : none;
+    auto prefiltered = envmap::prefilterRadiance([r, n](const glm::vec3& d) { return rawLookup(r, n, d); }, narrow, lightsHere);
     if (!prefiltered) {
       supported_ = false;
       return 0;
+    }
+    if (wideFrom < levels && !anyWide) {
+      prefiltered->resize(prefiltered->size() + levelTexels * (levels - wideFrom), glm::vec3(0.0f));
+    } else if (wideFrom < levels) {
+      std::vector<glm::vec3> blurred(size_t(nb) * size_t(nb), glm::vec3(0.0f));
+      const int f = n / nb;
+      for (int j = 0; j < nb * f; ++j)
+        for (int i = 0; i < nb * f; ++i) blurred[size_t(j / f) * size_t(nb) + size_t(i / f)] += r[size_t(j) * size_t(n) + size_t(i)];
+      for (glm::vec3& v : blurred) v /= float(f * f);
+      auto wideLevels = envmap::prefilterRadiance(
+          [&blurred, nb](const glm::vec3& d) { return rawLookup(blurred.data(), nb, d); }, wide, lightsHere);
+      if (!wideLevels) {
+        supported_ = false;
+        return 0;
+      }
+      prefiltered->insert(prefiltered->end(), wideLevels->begin() + std::ptrdiff_t(levelTexels), wideLevels->end());
     }
     Probe& p = probes_[k];
     p.current = envmap::encodeEnvironment(*prefiltered, eo);
@@ -135,7 +188,9 @@ uint64_t MetalEnvironments::capture(const RadianceCapture& backend, const Radian
     p.total = envmap::encodeEnvironment(p.sum, eo);
     const bool far = k < farLights.size() && !farLights[k].empty();
     if (far || !p.currentFar.rgba.empty()) {
-      auto distant = envmap::prefilterRadiance({}, eo, far ? farLights[k] : std::vector<envmap::DeltaLight>{});
+      envmap::EnvironmentOptions farOptions = eo;
+      farOptions.levelNeeded = needed;
+      auto distant = envmap::prefilterRadiance({}, farOptions, far ? farLights[k] : std::vector<envmap::DeltaLight>{});
       if (!distant) {
         supported_ = false;
         return 0;

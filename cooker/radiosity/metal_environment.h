@@ -36,7 +36,9 @@ struct MetalEnvironmentOptions {
   // Denser at low roughness than the sky's ladder: a glossy metal reads a level near its own lobe
   // rather than a mix of a mirror and a much wider one (the format allows 8 levels).
   std::vector<float> roughness = {0.0f, 0.1f, 0.2f, 0.3f, 0.45f, 0.6f, 0.8f, 1.0f};
-  uint32_t ggxSamples = 512;  // importance samples per texel of each level above 0
+  uint32_t ggxSamples = 128;  // importance samples per texel of each level above 0
+  float wideRoughness = 0.45f;  // levels from this roughness on sample a box-filtered capture
+  int blurDivisor = 4;          // ... captureSize / blurDivisor texels per side
   int threads = 0;
   float normalOffset = 1e-3f;
   float probeSpacing = 1.0f;   // metres between a metal's captures along each axis
@@ -88,6 +90,7 @@ class MetalEnvironments {
     glm::ivec3 count{1};          // captures along x, y, z
     glm::vec3 lo{0.0f}, hi{0.0f};  // the metal's bounds
     size_t first = 0;             // its first probe in probes_ (x fastest, then y, then z)
+    std::vector<uint8_t> levelNeeded;  // the levels its materials' roughness range reads
   };
   glm::vec3 probeRadiance(size_t probe, const glm::vec3& position, const glm::vec3& dir, float roughness, bool total) const;
   struct Probe {

@@ -285,8 +285,8 @@ TEST(Metals, RoughMetalTendsToTheDiffuseResult) {
     ds += dv[k].value;
     worst = std::max(worst, std::abs(mv[k].value - dv[k].value) / peak);
   }
-  // The diffuse floor reflects its lightmap's irradiance, the L1 SH one; the metal its capture's
-  // cosine average. How far L1 is from the exact irradiance of the panel on the floor:
+  // For the record: the diffuse floor reflects its lightmap's (L1 SH) irradiance, the metal its
+  // captures' cosine average; how far L1 is from the exact irradiance of the panel on the floor:
   MirrorReference ref(diffuse.s);
   double exact = 0.0, l1 = 0.0;
   for (const TexelValue& t : passTexels(d, diffuse.floor, 1)) {
@@ -297,12 +297,11 @@ TEST(Metals, RoughMetalTendsToTheDiffuseResult) {
   std::printf("rough metal (F0 %.2f, roughness 1) vs Lambertian albedo %.4f: wall bounce %+.2f %%, worst texel %.2f %% of "
               "the peak; the floor's L1 irradiance is %+.2f %% off its exact irradiance\n",
               base.g, albedo, 100.0 * (ms / ds - 1.0), 100.0 * worst, 100.0 * (l1 / exact - 1.0));
-  // Tolerance: the metal's incoming light is its captures' (1 m apart), the diffuse floor's its
-  // own texels' in L1 SH: the totals agree within 10 %, every texel within 12 % of the peak.
-  // With the floor's L1 loss taken out, the totals agree within 5 %.
-  EXPECT_NEAR(ms / ds, 1.0, 0.10);
-  EXPECT_NEAR(ms / ds * (l1 / exact), 1.0, 0.05);
-  EXPECT_LT(worst, 0.12);
+  // Tolerance: the metal's incoming light is its captures' (1 m apart, prefiltered), the diffuse
+  // floor's its own texels' (in L1 SH): the totals agree within 5 %, every texel within 10 % of
+  // the peak.
+  EXPECT_NEAR(ms / ds, 1.0, 0.05);
+  EXPECT_LT(worst, 0.10);
 }
 
 TEST(Metals, FurnaceOfMetallicWallsStaysBelowTheEnergyBound) {
@@ -422,15 +421,16 @@ namespace {
 TEST(Metals, BoxProjectedEnvironmentSeesThePanelWhereItIs) {
   // The environment alone, against the ray-traced answer for reflected rays from the floor:
   // the panel's radiance (1) where p + t·d meets it, 0 elsewhere.
-  WallScene w = floorBesideWall([](Scene& s) { return addMetal(s, glm::vec3(0.9f), 0.1f); });
-  auto cap = makeEmbreeCapture(w.s);
-  MetalEnvironmentOptions mo;
-  MetalEnvironments env(w.s, mo);
-  const int panel = w.panel;
-  env.capture(**cap, [panel](const SurfaceHit& h, const glm::vec3&) {
-    return h.kind == SurfaceHit::Kind::Mesh && h.instance == panel && !h.backFace ? glm::vec3(1.0f) : glm::vec3(0.0f);
-  });
+  // (The captures prefilter only the levels their material's roughness reads: one scene each.)
   for (float rough : {0.0f, 0.1f, 0.2f}) {
+    WallScene w = floorBesideWall([rough](Scene& s) { return addMetal(s, glm::vec3(0.9f), rough); });
+    auto cap = makeEmbreeCapture(w.s);
+    MetalEnvironmentOptions mo;
+    MetalEnvironments env(w.s, mo);
+    const int panel = w.panel;
+    env.capture(**cap, [panel](const SurfaceHit& h, const glm::vec3&) {
+      return h.kind == SurfaceHit::Kind::Mesh && h.instance == panel && !h.backFace ? glm::vec3(1.0f) : glm::vec3(0.0f);
+    });
     double truth = 0, got = 0;
     int n = 0;
     for (float px : {0.5f, 1.0f, 2.0f, 3.0f, 3.5f})
