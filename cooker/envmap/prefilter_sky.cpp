@@ -164,7 +164,7 @@ Result<std::vector<glm::vec3>> prefilterSkyRadiance(const cook::Sky& sky, const 
 }
 
 // Solid angle of texel (i, j) of an octahedral level of side s (8 × 8 small quads).
-double texelSolidAngle(uint32_t i, uint32_t j, uint32_t s) {
+static double texelSolidAngle(uint32_t i, uint32_t j, uint32_t s) {
   constexpr int kSub = 8;
   auto dir = [&](double x, double y) {
     return glm::dvec3(math::octDecode(glm::vec2(float(x / double(s) * 2.0 - 1.0), float(y / double(s) * 2.0 - 1.0))));
