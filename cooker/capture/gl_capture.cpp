@@ -1,0 +1,656 @@
+// The GL raster capture (gl_capture.h). Three stages per batch of points:
+//  1. Render: each point's tile of the atlas is N wide and 6N tall (face f in rows f·N ..
+//     f·N + N − 1, texel (i, j) of face f at the tile's pixel (i, f·N + j): cube_sh.h's
+//     CubeLayout order). Per face one draw of the whole static scene into that N×N viewport,
+//     through a projection whose pixel centres are exactly the CubeLayout texel centres
+//     (cubeDirection(f, s, t) = A + s·U + t·V: clip = (v·U, v·V, z(v·A), v·A) for v = p − eye),
+//     so the GL capture looks along the same directions as the Embree Cube sampler. The colour
+//     target (RGBA32F) holds the radiance the surface sends and in alpha what the texel saw:
+//     0 = nothing (sky), 1 = a front face, 2 = a back face.
+//  2. Project and sum rows: one fragment per tile column and atlas row loops over the row's N
+//     texels: sky radiance for alpha 0 (evaluated at the texel centre), the texel's radiance
+//     otherwise, times the four weights Y_i × solid angle (a N×6N RGBA32F texture of
+//     CubeLayout::weights), masked to the point's hemisphere (dot(centre, normal) > 0, as the
+//     Embree capture drops those rays) unless fullSphere. Four colour targets: target c holds
+//     coefficient c's RGB; alpha of target 0 counts back-face texels, of target 1 the texels kept.
+//  3. Sum N rows per face, then the 6 faces: one pixel per point in each of the four targets,
+//     read back (16 floats per point).
+// Every sum is a fixed-order loop in one fragment: the same bytes on every run of a driver.
+//
+// Back faces: the Embree capture reports back-face hits to its RadianceFn, and the radiosity
+// pass returns no light from the back of a single-sided material (cooker/radiosity/radiosity.cpp)
+// and counts the hits for its back-face test. Here a back face (from gl_FrontFacing, with the
+// sign of each face projection's handedness) likewise occludes, sends nothing unless its
+// material is doubleSided, and is counted in backFaceFraction. No face is culled.
+#include "cooker/capture/gl_capture.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "cooker/capture/cube_sh.h"
+#include "platform/context.h"
+#include "platform/gl.h"
+#include "runtime/gfx/gl_objects.h"
+#include "runtime/gfx/program.h"
+#include "runtime/gfx/texture.h"
+
+namespace glim::cook {
+
+void GlRadianceScene::emissiveFromScene(const Scene& scene) {
+  materialEmissive.clear();
+  for (const Material& m : scene.materials) materialEmissive.push_back(m.emissive);
+}
+
+namespace {
+
+constexpr const char* kRenderVs = R"(#version 330 core
+layout(location = 0) in vec3 a_position;  // world
+layout(location = 1) in vec2 a_uv;        // stacked-page texture coordinate
+layout(location = 2) in vec3 a_instance;  // instance index, material index, flags (1: has page, 2: double-sided)
+uniform mat4 u_clip;
+uniform vec3 u_eye;
+out vec3 v_rel;
+out vec2 v_uv;
+flat out ivec3 v_ids;
+void main() {
+  v_rel = a_position - u_eye;
+  v_uv = a_uv;
+  v_ids = ivec3(a_instance + 0.5);
+  gl_Position = u_clip * vec4(v_rel, 1.0);
+}
+)";
+
+constexpr const char* kRenderFs = R"(#version 330 core
+in vec3 v_rel;
+in vec2 v_uv;
+flat in ivec3 v_ids;
+uniform sampler2D u_field;      // stacked lightmap pages, RGBA32F, nearest
+uniform sampler2D u_instances;  // texel (instance, 0): uniform radiance
+uniform sampler2D u_materials;  // texel (material, 0): emissive
+uniform float u_invFar;
+uniform int u_frontIsCcw;       // 1 where the face projection keeps the winding, 0 where it mirrors it
+layout(location = 0) out vec4 o_radiance;
+void main() {
+  bool front = (u_frontIsCcw == 1) == gl_FrontFacing;
+  vec3 L = texelFetch(u_instances, ivec2(v_ids.x, 0), 0).rgb;
+  if (v_ids.y >= 0) L += texelFetch(u_materials, ivec2(v_ids.y, 0), 0).rgb;
+  if ((v_ids.z & 1) != 0) L += texture(u_field, v_uv).rgb;
+  if (!front && (v_ids.z & 2) == 0) L = vec3(0.0);
+  o_radiance = vec4(L, front ? 1.0 : 2.0);
+  gl_FragDepth = clamp(length(v_rel) * u_invFar, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kQuadVs = R"(#version 330 core
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+constexpr const char* kProjectFs = R"(#version 330 core
+uniform sampler2D u_radiance;  // the atlas
+uniform sampler2D u_weights;   // N x 6N: Y_i x solid angle
+uniform sampler2D u_centres;   // N x 6N: texel centre direction
+uniform sampler2D u_points;    // tile grid: normal, w = 1 full sphere, 0 hemisphere, -1 no point
+uniform sampler2D u_sky;       // equirect sky (u_skyImage = 1)
+uniform int u_n;
+uniform int u_skyImage;
+uniform vec3 u_skyColor;
+uniform float u_skyScale;
+layout(location = 0) out vec4 o0;
+layout(location = 1) out vec4 o1;
+layout(location = 2) out vec4 o2;
+layout(location = 3) out vec4 o3;
+vec3 sky(vec3 d) {
+  if (u_skyImage == 0) return u_skyColor;
+  ivec2 size = textureSize(u_sky, 0);
+  float u = 0.5 + atan(d.x, -d.z) / (2.0 * 3.14159265358979);
+  float v = acos(clamp(d.y, -1.0, 1.0)) / 3.14159265358979;
+  ivec2 t = clamp(ivec2(int(u * float(size.x)), int(v * float(size.y))), ivec2(0), size - 1);
+  return texelFetch(u_sky, t, 0).rgb * u_skyScale;
+}
+void main() {
+  int tx = int(gl_FragCoord.x);
+  int y = int(gl_FragCoord.y);
+  int tileRows = 6 * u_n;
+  int ly = y - (y / tileRows) * tileRows;
+  vec4 point = texelFetch(u_points, ivec2(tx, y / tileRows), 0);
+  vec4 a0 = vec4(0.0), a1 = vec4(0.0), a2 = vec4(0.0), a3 = vec4(0.0);
+  if (point.w >= 0.0) {
+    for (int i = 0; i < u_n; ++i) {
+      vec3 dir = texelFetch(u_centres, ivec2(i, ly), 0).xyz;
+      if (point.w == 0.0 && !(dot(dir, point.xyz) > 0.0)) continue;
+      vec4 t = texelFetch(u_radiance, ivec2(tx * u_n + i, y), 0);
+      vec4 w = texelFetch(u_weights, ivec2(i, ly), 0);
+      vec3 L = t.a == 0.0 ? sky(dir) : t.rgb;
+      a0 += vec4(w.x * L, t.a == 2.0 ? 1.0 : 0.0);
+      a1 += vec4(w.y * L, 1.0);
+      a2 += vec4(w.z * L, 0.0);
+      a3 += vec4(w.w * L, 0.0);
+    }
+  }
+  o0 = a0; o1 = a1; o2 = a2; o3 = a3;
+}
+)";
+
+constexpr const char* kSumFs = R"(#version 330 core
+uniform sampler2D u_in0;
+uniform sampler2D u_in1;
+uniform sampler2D u_in2;
+uniform sampler2D u_in3;
+uniform int u_count;  // output row y sums input rows y*count .. y*count + count - 1
+layout(location = 0) out vec4 o0;
+layout(location = 1) out vec4 o1;
+layout(location = 2) out vec4 o2;
+layout(location = 3) out vec4 o3;
+void main() {
+  int x = int(gl_FragCoord.x);
+  int y = int(gl_FragCoord.y);
+  vec4 a0 = vec4(0.0), a1 = vec4(0.0), a2 = vec4(0.0), a3 = vec4(0.0);
+  for (int k = 0; k < u_count; ++k) {
+    ivec2 p = ivec2(x, y * u_count + k);
+    a0 += texelFetch(u_in0, p, 0);
+    a1 += texelFetch(u_in1, p, 0);
+    a2 += texelFetch(u_in2, p, 0);
+    a3 += texelFetch(u_in3, p, 0);
+  }
+  o0 = a0; o1 = a1; o2 = a2; o3 = a3;
+}
+)";
+
+struct Vertex {
+  float position[3];
+  float uv[2];
+  float ids[3];  // instance, material, flags
+};
+
+gfx::Texture floatTexture(int width, int height, const float* rgba) {
+  gfx::Texture t = gfx::makeTexture();
+  glBindTexture(GL_TEXTURE_2D, t.get());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, rgba);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+std::vector<float> rgbToRgba(const float* rgb, size_t count) {
+  std::vector<float> out(count * 4, 0.0f);
+  for (size_t i = 0; i < count; ++i)
+    for (int c = 0; c < 3; ++c) out[i * 4 + size_t(c)] = rgb[i * 3 + size_t(c)];
+  return out;
+}
+
+// A framebuffer with `count` RGBA32F colour targets of width×height (and a depth buffer where asked).
+struct Target {
+  int width = 0, height = 0;
+  gfx::Texture colour[4];
+  gfx::Renderbuffer depth;
+  gfx::Framebuffer fbo;
+};
+
+Result<Target> makeTarget(int width, int height, int count, bool depth, const char* what) {
+  Target t;
+  t.width = width;
+  t.height = height;
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  t.fbo = gfx::Framebuffer(fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  GLenum buffers[4];
+  for (int i = 0; i < count; ++i) {
+    t.colour[i] = floatTexture(width, height, nullptr);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, t.colour[i].get(), 0);
+    buffers[i] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+  }
+  glDrawBuffers(count, buffers);
+  if (depth) {
+    t.depth = gfx::createDepthRenderbuffer(width, height, /*depth24=*/true);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth.get());
+  }
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%04X", status);
+    return makeError(std::string("GL capture: ") + what + " (" + std::to_string(count) +
+                     " RGBA32F targets) is not renderable on this context: framebuffer status 0x" + b +
+                     "; the GL capture needs float render targets");
+  }
+  return t;
+}
+
+// The face projection of cube face f (cubeDirection's axes): rows U, V, depth, A.
+struct FaceAxes {
+  glm::vec3 u, v, a;
+};
+FaceAxes faceAxes(int face) {
+  switch (face) {
+    case 0: return {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}};
+    case 1: return {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}};
+    case 2: return {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}};
+    case 3: return {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}};
+    case 4: return {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}};
+    default: return {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  }
+}
+
+}  // namespace
+
+struct GlCapture::Impl {
+  std::unique_ptr<platform::HeadlessContext> context;
+  GlCaptureSetup setup;
+  Bounds bounds;
+  gfx::Buffer vbo, ibo;
+  gfx::VertexArray vao, emptyVao;
+  GLsizei indexCount = 0;
+  std::vector<Vertex> vertices;  // before the field's uv mapping
+  std::vector<glm::vec2> uv1;    // per vertex, as imported
+  std::vector<uint32_t> indices;
+  std::unique_ptr<gfx::Program> render, project, sum;
+  gfx::Texture field, instanceTex, materialTex, skyTex;
+  bool skyImage = false;
+  glm::vec3 skyColor{0.0f};
+  float skyScale = 1.0f;
+  int instanceCount = 0, materialCount = 0;
+  std::vector<int> vertexInstance;  // Scene instance of each vertex
+  std::vector<uint8_t> vertexHasUv;
+  // Per cube resolution: weights and centres.
+  int layoutN = 0;
+  gfx::Texture weightTex, centreTex;
+  CubeLayout layout;
+  std::string info;
+
+  Status build(const Scene& scene);
+  Status uploadLayout(int n);
+};
+
+Status GlCapture::Impl::build(const Scene& scene) {
+  for (size_t ii = 0; ii < scene.instances.size(); ++ii) {
+    const Instance& inst = scene.instances[ii];
+    if (inst.dynamic && !setup.includeDynamic) continue;
+    if (inst.mesh < 0 || size_t(inst.mesh) >= scene.meshes.size()) continue;
+    for (const Primitive& prim : scene.meshes[size_t(inst.mesh)].primitives) {
+      const uint32_t base = uint32_t(vertices.size());
+      int flags = 0;
+      if (prim.material >= 0 && size_t(prim.material) < scene.materials.size() &&
+          scene.materials[size_t(prim.material)].doubleSided)
+        flags |= 2;
+      for (size_t k = 0; k < prim.positions.size(); ++k) {
+        glm::vec3 p = glm::vec3(inst.transform * glm::vec4(prim.positions[k], 1.0f));
+        bounds.extend(p);
+        Vertex v{{p.x, p.y, p.z}, {0.0f, 0.0f}, {float(ii), float(prim.material), float(flags)}};
+        vertices.push_back(v);
+        uv1.push_back(k < prim.uv1.size() ? prim.uv1[k] : glm::vec2(0.0f));
+        vertexInstance.push_back(int(ii));
+        vertexHasUv.push_back(k < prim.uv1.size() ? 1 : 0);
+      }
+      for (uint32_t i : prim.indices) indices.push_back(base + i);
+    }
+  }
+  instanceCount = int(scene.instances.size());
+  materialCount = int(scene.materials.size());
+
+  auto r = gfx::linkProgram(gfx::FeatureLevel::Gl3, {}, "gl_capture.vert", "gl_capture_render.frag", kRenderVs, kRenderFs);
+  if (!r) return r.error();
+  render = std::move(*r);
+  auto p = gfx::linkProgram(gfx::FeatureLevel::Gl3, {}, "gl_capture_quad.vert", "gl_capture_project.frag", kQuadVs, kProjectFs);
+  if (!p) return p.error();
+  project = std::move(*p);
+  auto s = gfx::linkProgram(gfx::FeatureLevel::Gl3, {}, "gl_capture_quad.vert", "gl_capture_sum.frag", kQuadVs, kSumFs);
+  if (!s) return s.error();
+  sum = std::move(*s);
+
+  GLuint vaos[2] = {0, 0};
+  glGenVertexArrays(2, vaos);
+  vao = gfx::VertexArray(vaos[0]);
+  emptyVao = gfx::VertexArray(vaos[1]);
+  vbo = gfx::makeBuffer();
+  ibo = gfx::makeBuffer();
+  glBindVertexArray(vao.get());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo.get());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, ids)));
+  glBindVertexArray(0);
+  indexCount = GLsizei(indices.size());
+
+  if (GLenum e = glGetError(); e != GL_NO_ERROR) return makeError("GL capture: GL error " + std::to_string(e) + " uploading the scene");
+  return {};
+}
+
+Status GlCapture::Impl::uploadLayout(int n) {
+  if (layoutN == n) return {};
+  layout = makeCubeLayout(n);
+  std::vector<float> w(size_t(n) * size_t(6 * n) * 4), c(w.size());
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const size_t k = layout.index(f, i, j);  // = row (f·n + j) of the N×6N texture, column i
+        for (int q = 0; q < 4; ++q) w[k * 4 + size_t(q)] = float(layout.weights[k][size_t(q)]);
+        for (int q = 0; q < 3; ++q) c[k * 4 + size_t(q)] = layout.centres[k][q];
+      }
+  weightTex = floatTexture(n, 6 * n, w.data());
+  centreTex = floatTexture(n, 6 * n, c.data());
+  layoutN = n;
+  return {};
+}
+
+GlCapture::GlCapture(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+GlCapture::~GlCapture() {
+  if (impl_ && impl_->context) {
+    impl_->context->makeCurrent();
+    Impl& m = *impl_;
+    m.render.reset();
+    m.project.reset();
+    m.sum.reset();
+    m.vbo.reset(); m.ibo.reset(); m.vao.reset(); m.emptyVao.reset();
+    m.field.reset(); m.instanceTex.reset(); m.materialTex.reset(); m.skyTex.reset();
+    m.weightTex.reset(); m.centreTex.reset();
+    m.context->releaseCurrent();
+  }
+}
+
+Result<std::unique_ptr<GlCapture>> GlCapture::create(const Scene& scene, const GlCaptureSetup& setup) {
+  platform::ContextOptions co;
+  co.debug = setup.debugContext;
+  auto context = platform::createHeadlessContext(platform::Api::GL3, co);
+  if (!context)
+    return makeError("GL capture: no GL 3.3 core context (it needs float render targets and texelFetch): " +
+                     context.error().message);
+  auto impl = std::make_unique<Impl>();
+  impl->context = std::move(*context);
+  impl->setup = setup;
+  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  impl->info = std::string("GL ") + (version ? version : "?") + ", " + (renderer ? renderer : "?") + ", " +
+               impl->context->providerName();
+  Status s = impl->build(scene);
+  if (!s) return s.error();
+  auto capture = std::unique_ptr<GlCapture>(new GlCapture(std::move(impl)));
+  GlRadianceScene black;
+  Status f = capture->setRadiance(black);
+  if (!f) return f.error();
+  return capture;
+}
+
+std::string GlCapture::deviceInfo() const { return impl_->info; }
+
+Status GlCapture::setRadiance(const GlRadianceScene& field) {
+  Impl& m = *impl_;
+  if (!m.context->makeCurrent()) return makeError("GL capture: cannot make its context current");
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  // Pages stacked vertically into one texture.
+  int width = 1, height = 0;
+  std::vector<int> pageY;
+  for (const GlRadiancePage& p : field.pages) {
+    if (p.width <= 0 || p.height <= 0 || p.rgb.size() < size_t(p.width) * size_t(p.height) * 3)
+      return makeError("GL capture: a radiance page has no data for its size");
+    pageY.push_back(height);
+    width = std::max(width, p.width);
+    height += p.height;
+  }
+  height = std::max(height, 1);
+  if (width > maxSize || height > maxSize)
+    return makeError("GL capture: the stacked radiance pages (" + std::to_string(width) + "x" + std::to_string(height) +
+                     ") exceed GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize));
+  std::vector<float> stacked(size_t(width) * size_t(height) * 4, 0.0f);
+  for (size_t pi = 0; pi < field.pages.size(); ++pi) {
+    const GlRadiancePage& p = field.pages[pi];
+    for (int y = 0; y < p.height; ++y)
+      for (int x = 0; x < p.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          stacked[(size_t(pageY[pi] + y) * size_t(width) + size_t(x)) * 4 + size_t(c)] =
+              p.rgb[(size_t(y) * size_t(p.width) + size_t(x)) * 3 + size_t(c)];
+  }
+  m.field = floatTexture(width, height, stacked.data());
+
+  // Vertex uvs into the stacked texture, and the has-page flag.
+  std::vector<Vertex> v = m.vertices;
+  for (size_t k = 0; k < v.size(); ++k) {
+    const int ii = m.vertexInstance[k];
+    int flags = int(v[k].ids[2] + 0.5f) & 2;
+    if (size_t(ii) < field.instances.size() && m.vertexHasUv[k]) {
+      const GlRadianceScene::Instance& fi = field.instances[size_t(ii)];
+      if (fi.page >= 0 && size_t(fi.page) < field.pages.size()) {
+        const GlRadiancePage& p = field.pages[size_t(fi.page)];
+        const glm::vec2 uv = m.uv1[k] * fi.uvScale + fi.uvOffset;
+        v[k].uv[0] = uv.x * float(p.width) / float(width);
+        v[k].uv[1] = (float(pageY[size_t(fi.page)]) + uv.y * float(p.height)) / float(height);
+        flags |= 1;
+      }
+    }
+    v[k].ids[2] = float(flags);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  std::vector<float> inst(size_t(std::max(1, m.instanceCount)) * 4, 0.0f);
+  for (size_t i = 0; i < field.instances.size() && i < size_t(m.instanceCount); ++i)
+    for (int c = 0; c < 3; ++c) inst[i * 4 + size_t(c)] = field.instances[i].radiance[c];
+  m.instanceTex = floatTexture(std::max(1, m.instanceCount), 1, inst.data());
+  std::vector<float> mat(size_t(std::max(1, m.materialCount)) * 4, 0.0f);
+  for (size_t i = 0; i < field.materialEmissive.size() && i < size_t(m.materialCount); ++i)
+    for (int c = 0; c < 3; ++c) mat[i * 4 + size_t(c)] = field.materialEmissive[i][c];
+  m.materialTex = floatTexture(std::max(1, m.materialCount), 1, mat.data());
+  if (std::max(m.instanceCount, m.materialCount) > maxSize)
+    return makeError("GL capture: more instances or materials than GL_MAX_TEXTURE_SIZE");
+
+  m.skyColor = field.sky;
+  m.skyScale = field.skyScale;
+  m.skyImage = field.skyWidth > 0 && field.skyHeight > 0 &&
+               field.skyRgb.size() >= size_t(field.skyWidth) * size_t(field.skyHeight) * 3;
+  if (m.skyImage) {
+    if (field.skyWidth > maxSize || field.skyHeight > maxSize) return makeError("GL capture: sky image too large");
+    auto rgba = rgbToRgba(field.skyRgb.data(), size_t(field.skyWidth) * size_t(field.skyHeight));
+    m.skyTex = floatTexture(field.skyWidth, field.skyHeight, rgba.data());
+  } else {
+    float zero[4] = {0, 0, 0, 0};
+    m.skyTex = floatTexture(1, 1, zero);
+  }
+  if (GLenum e = glGetError(); e != GL_NO_ERROR)
+    return makeError("GL capture: GL error " + std::to_string(e) + " uploading the radiance field");
+  return {};
+}
+
+Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points, const CaptureOptions& options) {
+  Impl& m = *impl_;
+  if (options.sampler != CaptureSampler::Cube || options.jitter || options.adaptiveRays)
+    return makeError("GL capture: only the Cube sampler without jitter or adaptive rays is rendered");
+  const int n = options.cubeResolution;
+  if (n < 1) return makeError("GL capture: cubeResolution must be at least 1");
+  const auto start = std::chrono::steady_clock::now();
+  if (!m.context->makeCurrent()) return makeError("GL capture: cannot make its context current");
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if (6 * n > maxSize) return makeError("GL capture: a 6N tile exceeds GL_MAX_TEXTURE_SIZE");
+  Status ls = m.uploadLayout(n);
+  if (!ls) return ls.error();
+
+  // Tile grid: columns × rows of N × 6N tiles.
+  const int batch = std::max(1, std::min<int>(m.setup.maxPointsPerBatch, int(std::max<size_t>(points.size(), 1))));
+  const int cols = std::max(1, std::min({batch, maxSize / n, 64}));
+  const int rows = std::max(1, std::min((batch + cols - 1) / cols, maxSize / (6 * n)));
+  const int perBatch = cols * rows;
+  auto atlas = makeTarget(cols * n, rows * 6 * n, 1, true, "the face atlas");
+  if (!atlas) return atlas.error();
+  auto rowSums = makeTarget(cols, rows * 6 * n, 4, false, "the row sums");
+  if (!rowSums) return rowSums.error();
+  auto faceSums = makeTarget(cols, rows * 6, 4, false, "the face sums");
+  if (!faceSums) return faceSums.error();
+  auto pointSums = makeTarget(cols, rows, 4, false, "the point sums");
+  if (!pointSums) return pointSums.error();
+
+  CaptureResult result;
+  result.sh.resize(points.size());
+  result.backFaceFraction.assign(points.size(), 0.0f);
+  result.stoppedEarly.assign(points.size(), 0);
+
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glFrontFace(GL_CCW);
+  const float nearPlane = std::max(1e-7f, m.setup.nearFraction * std::max(options.normalOffset, 1e-6f));
+  FaceAxes axes[6];
+  int frontIsCcw[6];
+  for (int f = 0; f < 6; ++f) {
+    axes[f] = faceAxes(f);
+    // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW.
+    frontIsCcw[f] = glm::determinant(glm::mat3(axes[f].u, axes[f].v, axes[f].a)) < 0.0f ? 1 : 0;
+  }
+  std::vector<float> pointData(size_t(perBatch) * 4);
+  std::vector<float> readback[4];
+  for (auto& r : readback) r.resize(size_t(perBatch) * 4);
+
+  for (size_t first = 0; first < points.size(); first += size_t(perBatch)) {
+    const size_t count = std::min(points.size() - first, size_t(perBatch));
+    // 1. Render.
+    glBindFramebuffer(GL_FRAMEBUFFER, atlas->fbo.get());
+    glViewport(0, 0, atlas->width, atlas->height);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glUseProgram(m.render->name());
+    glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_field")));
+    glBindTexture(GL_TEXTURE_2D, m.field.get());
+    glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_instances")));
+    glBindTexture(GL_TEXTURE_2D, m.instanceTex.get());
+    glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_materials")));
+    glBindTexture(GL_TEXTURE_2D, m.materialTex.get());
+    glBindVertexArray(m.vao.get());
+    const GLint uClip = m.render->uniform("u_clip"), uEye = m.render->uniform("u_eye");
+    const GLint uInvFar = m.render->uniform("u_invFar"), uFront = m.render->uniform("u_frontIsCcw");
+    std::fill(pointData.begin(), pointData.end(), -1.0f);
+    for (size_t k = 0; k < count; ++k) {
+      const CapturePoint& p = points[first + k];
+      const int tx = int(k) % cols, ty = int(k) / cols;
+      float* pd = &pointData[k * 4];
+      pd[0] = p.normal.x; pd[1] = p.normal.y; pd[2] = p.normal.z;
+      pd[3] = p.fullSphere ? 1.0f : 0.0f;
+      if (m.indexCount == 0) continue;
+      // The eye moves along the normal as the Embree rays' origins do.
+      const glm::vec3 eye = p.position + p.normal * options.normalOffset;
+      float farDist = 0.0f;
+      for (int c = 0; c < 8; ++c) {
+        glm::vec3 corner((c & 1) ? m.bounds.max.x : m.bounds.min.x, (c & 2) ? m.bounds.max.y : m.bounds.min.y,
+                         (c & 4) ? m.bounds.max.z : m.bounds.min.z);
+        farDist = std::max(farDist, glm::length(corner - eye));
+      }
+      farDist = farDist * 1.01f + 1e-3f;
+      glUniform3f(uEye, eye.x, eye.y, eye.z);
+      glUniform1f(uInvFar, 1.0f / farDist);
+      // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
+      const float za = (farDist + nearPlane) / (farDist - nearPlane), zb = -2.0f * farDist * nearPlane / (farDist - nearPlane);
+      for (int f = 0; f < 6; ++f) {
+        const FaceAxes& ax = axes[f];
+        if (!p.fullSphere) {
+          // A face whose four corners lie on or below the surface holds no texel above it.
+          bool any = false;
+          for (int c = 0; c < 4 && !any; ++c) {
+            const glm::vec3 d = ax.a + ax.u * ((c & 1) ? 1.0f : -1.0f) + ax.v * ((c & 2) ? 1.0f : -1.0f);
+            any = glm::dot(d, p.normal) > 0.0f;
+          }
+          if (!any) continue;
+        }
+        glm::mat4 clip(0.0f);  // column-major: clip[col][row]
+        for (int c = 0; c < 3; ++c) {
+          clip[c][0] = ax.u[c];
+          clip[c][1] = ax.v[c];
+          clip[c][2] = za * ax.a[c];
+          clip[c][3] = ax.a[c];
+        }
+        clip[3][2] = zb;
+        glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
+        glUniform1i(uFront, frontIsCcw[f]);
+        glViewport(tx * n, (ty * 6 + f) * n, n, n);
+        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+      }
+    }
+    glBindVertexArray(0);
+    glDisable(GL_DEPTH_TEST);
+    gfx::Texture pointsTex = floatTexture(cols, rows, pointData.data());
+
+    // 2. Project and sum rows.
+    glBindFramebuffer(GL_FRAMEBUFFER, rowSums->fbo.get());
+    glViewport(0, 0, rowSums->width, rowSums->height);
+    glUseProgram(m.project->name());
+    auto bindUnit = [](const gfx::Program& prog, const char* name, GLuint tex) {
+      const int unit = prog.samplerUnit(name);
+      if (unit < 0) return;
+      glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+      glBindTexture(GL_TEXTURE_2D, tex);
+    };
+    bindUnit(*m.project, "u_radiance", atlas->colour[0].get());
+    bindUnit(*m.project, "u_weights", m.weightTex.get());
+    bindUnit(*m.project, "u_centres", m.centreTex.get());
+    bindUnit(*m.project, "u_points", pointsTex.get());
+    bindUnit(*m.project, "u_sky", m.skyTex.get());
+    glUniform1i(m.project->uniform("u_n"), n);
+    glUniform1i(m.project->uniform("u_skyImage"), m.skyImage ? 1 : 0);
+    glUniform3f(m.project->uniform("u_skyColor"), m.skyColor.x, m.skyColor.y, m.skyColor.z);
+    glUniform1f(m.project->uniform("u_skyScale"), m.skyScale);
+    glBindVertexArray(m.emptyVao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    // 3. N rows per face, then 6 faces per point.
+    glUseProgram(m.sum->name());
+    auto sumPass = [&](const Target& in, const Target& out, int rowsPerOutput) {
+      glBindFramebuffer(GL_FRAMEBUFFER, out.fbo.get());
+      glViewport(0, 0, out.width, out.height);
+      const char* names[4] = {"u_in0", "u_in1", "u_in2", "u_in3"};
+      for (int i = 0; i < 4; ++i) bindUnit(*m.sum, names[i], in.colour[i].get());
+      glUniform1i(m.sum->uniform("u_count"), rowsPerOutput);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    };
+    sumPass(*rowSums, *faceSums, n);
+    sumPass(*faceSums, *pointSums, 6);
+    glBindVertexArray(0);
+
+    // Read back 4 RGBA floats per point.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, pointSums->fbo.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    for (int i = 0; i < 4; ++i) {
+      glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + i));
+      glReadPixels(0, 0, cols, rows, GL_RGBA, GL_FLOAT, readback[i].data());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (int u = 0; u < 4; ++u) {
+      glActiveTexture(GLenum(GL_TEXTURE0 + u));
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glUseProgram(0);
+    if (GLenum e = glGetError(); e != GL_NO_ERROR)
+      return makeError("GL capture: GL error " + std::to_string(e) + " in a capture batch");
+    for (size_t k = 0; k < count; ++k) {
+      math::Sh1Rgb& sh = result.sh[first + k];
+      for (int c = 0; c < 4; ++c) sh.c[size_t(c)] = glm::vec3(readback[c][k * 4], readback[c][k * 4 + 1], readback[c][k * 4 + 2]);
+      const float back = readback[0][k * 4 + 3], kept = readback[1][k * 4 + 3];
+      result.backFaceFraction[first + k] = kept > 0.0f ? back / kept : 0.0f;
+      result.stats.rays += uint64_t(std::llround(double(kept)));
+      result.stats.backFaceHits += uint64_t(std::llround(double(back)));
+    }
+    if (options.progress) options.progress(first + count, points.size());
+  }
+  result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace glim::cook

@@ -1,0 +1,104 @@
+// The GL raster capture backend (docs/bake.md "Capture", "GL raster capture"): for a batch of
+// points it renders the static scene into the six faces of an N×N-per-face cube around each
+// point, many points per framebuffer (an atlas of faces), and projects every cube to L1 SH on
+// the GPU: a reduction in float render targets multiplies each face texel by Y_i × its solid
+// angle (the weights of cube_sh.h, the same directions and weights as the Embree capture's
+// Cube sampler) and sums per point; only the sums are read back (4 RGBA floats per point: the
+// 12 SH values and two counts), never a face.
+//
+// What a surface sends back is data the GPU reads, not the CPU callback of RadianceCapture
+// (a RadianceFn cannot run in a shader): a GlRadianceScene, below — the previous pass's
+// outgoing radiance as lightmap pages, emissive colour per material, a sky. So GlCapture is
+// not a RadianceCapture yet; the bake does not select it (issue 17 item 2, first step).
+//
+// Needs a GL 3.3 core context (Api::GL3: RGBA32F render targets, several colour attachments,
+// texelFetch); it makes its own headless context (platform/context.h) and refuses clearly where
+// none can be made or its float targets are not renderable. Deterministic on a given driver:
+// every sum is a fixed loop inside one fragment, no blending, no atomics.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "cooker/capture/radiance_capture.h"
+#include "cooker/import/scene.h"
+#include "platform/result.h"
+
+namespace glim::cook {
+
+// Outgoing radiance of one lightmap page: linear RGB, row-major, width×height, row 0 at v = 0.
+struct GlRadiancePage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+// What every surface (and the sky) sends towards a capture point, as data for the GPU.
+struct GlRadianceScene {
+  // Sky on a miss: uniform `sky`, or where skyWidth > 0 an equirectangular image in the
+  // convention of cooker/radiosity/sky.h (u = 0.5 + atan2(d.x, −d.z)/2π, v = acos(d.y)/π,
+  // nearest texel, row 0 at the zenith) times skyScale.
+  glm::vec3 sky{0.0f};
+  int skyWidth = 0, skyHeight = 0;
+  std::vector<float> skyRgb;
+  float skyScale = 1.0f;
+  // The previous pass's outgoing radiance per lightmap texel (nearest texel: no filtering
+  // across chart gutters). Pages are stacked into one texture on upload.
+  std::vector<GlRadiancePage> pages;
+  // Per Scene::instances index (missing entries: no page, radiance 0): which page the
+  // instance's TEXCOORD_1 addresses, its atlas rectangle (page uv = uv1 · scale + offset), and a
+  // uniform radiance added to everything it sends (probe-lit instances: their constant
+  // outgoing radiance).
+  struct Instance {
+    int page = -1;
+    glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
+    glm::vec3 radiance{0.0f};
+  };
+  std::vector<Instance> instances;
+  // Emitted radiance per Scene::materials index (missing: 0), added to the page's value.
+  std::vector<glm::vec3> materialEmissive;
+
+  // materialEmissive from the scene's materials (Material::emissive).
+  void emissiveFromScene(const Scene& scene);
+};
+
+struct GlCaptureSetup {
+  bool includeDynamic = false;  // as EmbreeSceneOptions: dynamic objects are invisible to the bake
+  int maxPointsPerBatch = 512;  // points rendered into one atlas before its reduction
+  // Near plane of each face's projection as a fraction of CaptureOptions::normalOffset (the eye
+  // already sits normalOffset above the surface, like the Embree rays' origins, which start at
+  // t = 0). Depth is the linear distance (gl_FragDepth = |p − eye| / far), so this does not
+  // cost depth precision; it only drops what is closer than 1 % of the offset.
+  float nearFraction = 0.01f;
+  bool debugContext = false;
+};
+
+class GlCapture {
+ public:
+  // Makes a GL 3.3 core headless context and uploads the static geometry of `scene` (world
+  // space, one vertex buffer). The Scene is read here only.
+  static Result<std::unique_ptr<GlCapture>> create(const Scene& scene, const GlCaptureSetup& setup = {});
+  ~GlCapture();
+
+  // Uploads what surfaces and the sky send (replaces the previous field).
+  Status setRadiance(const GlRadianceScene& field);
+
+  // L1 SH per point (CaptureResult as the Embree backend fills it; stats.rays counts cube
+  // texels above each point's normal, the rays the Embree Cube sampler would trace).
+  // Only the Cube sampler without jitter: options.sampler, jitter, adaptiveRays and
+  // hemisphereSamples are refused; threads is ignored.
+  Result<CaptureResult> capture(const std::vector<CapturePoint>& points, const CaptureOptions& options);
+
+  // "GL 4.5 (Core Profile) Mesa ..., llvmpipe ..., egl-surfaceless".
+  std::string deviceInfo() const;
+
+  struct Impl;
+
+ private:
+  explicit GlCapture(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glim::cook

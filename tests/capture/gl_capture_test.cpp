@@ -1,0 +1,295 @@
+// The GL raster capture (cooker/capture/gl_capture.h) against closed forms and against the Embree
+// capture. Skips where no GL 3.3 core context can be made.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+#include "cooker/capture/cube_sh.h"
+#include "cooker/capture/embree_capture.h"
+#include "cooker/capture/gl_capture.h"
+#include "cooker/import/import.h"
+#include "cooker/radiosity/sky.h"
+#include "tests/support/scene_builders.h"
+
+namespace {
+
+using namespace glim::cook;
+using glim::math::shIrradiance;
+constexpr double kPi = 3.14159265358979323846;
+
+#define GL_CAPTURE_OR_SKIP(var, scene)                                          \
+  auto var##_made = GlCapture::create(scene);                                   \
+  if (!var##_made) GTEST_SKIP() << var##_made.message();                        \
+  GlCapture& var = **var##_made
+
+double irradiance(const CaptureResult& r, size_t i, const glm::vec3& n, int channel = 0) {
+  return double(shIrradiance(r.sh[i].channel(channel), n));
+}
+
+// A closed room whose inner walls all send Le: whatever a point inside sees, E = π·Le.
+TEST(GlCapture, WhiteFurnaceEmissiveWalls) {
+  Scene s;
+  const glm::vec3 le(0.5f, 1.0f, 2.0f);
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.0f), le);
+  glim::test::addBox(s, {-1, 0, -1}, {1, 2, 1}, /*inward=*/true, mat);
+  GL_CAPTURE_OR_SKIP(gl, s);
+  GlRadianceScene field;
+  field.emissiveFromScene(s);
+  field.sky = glm::vec3(100.0f);  // must not leak in: the room is closed
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  const std::vector<CapturePoint> pts = {
+      {{0, 1, 0}, {0, 1, 0}},                           // the centre, facing up
+      {{0, 0, 0}, {0, 1, 0}},                           // on the floor
+      {{0.3f, 1.7f, -0.2f}, glm::normalize(glm::vec3(1, -1, 0.5f))},
+      {{-1, 1, 0.4f}, {1, 0, 0}},                       // on a wall
+      {{0.2f, 0.9f, 0.1f}, {0, 1, 0}, /*fullSphere=*/true},
+  };
+  CaptureOptions o;
+  o.cubeResolution = 16;
+  auto r = gl.capture(pts, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  for (size_t i = 0; i < pts.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double expected = kPi * le[c];
+      EXPECT_NEAR(irradiance(*r, i, pts[i].normal, c), expected, 0.01 * expected) << "point " << i << " channel " << c;
+    }
+  EXPECT_EQ(r->backFaceFraction[0], 0.0f) << "the room's walls face inward";
+  // The full-sphere point: SH DC of a uniform sphere, sqrt(4π)·Le.
+  EXPECT_NEAR(r->sh[4].c[0].y, std::sqrt(4.0 * kPi) * le.y, 0.01 * std::sqrt(4.0 * kPi) * le.y);
+}
+
+// The same furnace, the radiance given as the previous pass's lightmap page instead of emission.
+TEST(GlCapture, WhiteFurnaceLightmapPage) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.8f));
+  glim::test::addBox(s, {-1, 0, -1}, {1, 2, 1}, /*inward=*/true, mat);
+  GL_CAPTURE_OR_SKIP(gl, s);
+  GlRadianceScene field;
+  GlRadiancePage page;
+  page.width = page.height = 8;
+  page.rgb.assign(size_t(8 * 8 * 3), 0.75f);
+  field.pages.push_back(page);
+  field.instances.push_back({0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)});
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  CaptureOptions o;
+  o.cubeResolution = 16;
+  auto r = gl.capture({{{0, 1, 0}, {0, 1, 0}}, {{0.5f, 0, 0.5f}, {0, 1, 0}}}, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(irradiance(*r, i, {0, 1, 0}), kPi * 0.75, 0.01 * kPi * 0.75) << i;
+}
+
+// Seen from outside, the same room's walls are back faces: they block the sky, send nothing
+// (single-sided) and are counted, as the Embree capture reports them to its RadianceFn.
+TEST(GlCapture, BackFacesOccludeAndAreCounted) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.0f), glm::vec3(1.0f));
+  glim::test::addBox(s, {-1, 0, -1}, {1, 2, 1}, /*inward=*/false, mat);  // faces outward
+  GL_CAPTURE_OR_SKIP(gl, s);
+  GlRadianceScene field;
+  field.emissiveFromScene(s);
+  field.sky = glm::vec3(3.0f);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  CaptureOptions o;
+  o.cubeResolution = 8;
+  auto r = gl.capture({{{0, 1, 0}, {0, 1, 0}, true}}, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_FLOAT_EQ(r->backFaceFraction[0], 1.0f);
+  EXPECT_EQ(r->sh[0].c[0], glm::vec3(0.0f));
+}
+
+// Under a uniform sky over a huge black ground, a point facing up sees E = π·L; a full-sphere
+// point in empty space has SH DC = Y0·4π·L = sqrt(4π)·L and no linear band.
+TEST(GlCapture, UniformSkyOpen) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.5f));
+  glim::test::addGround(s, 1000.0f, mat);
+  GL_CAPTURE_OR_SKIP(gl, s);
+  GlRadianceScene field;
+  field.sky = glm::vec3(0.7f, 1.0f, 1.3f);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  CaptureOptions o;
+  o.cubeResolution = 32;
+  auto r = gl.capture({{{0, 0, 0}, {0, 1, 0}}, {{3.5f, 0, -7.25f}, {0, 1, 0}}}, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  for (size_t i = 0; i < 2; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double expected = kPi * field.sky[c];
+      EXPECT_NEAR(irradiance(*r, i, {0, 1, 0}, c), expected, 0.005 * expected) << i << " " << c;
+    }
+  EXPECT_EQ(r->backFaceFraction[0], 0.0f);
+
+  Scene empty;
+  GL_CAPTURE_OR_SKIP(gl2, empty);
+  ASSERT_TRUE(gl2.setRadiance(field).ok());
+  auto e = gl2.capture({{{1, 2, 3}, {0, 1, 0}, /*fullSphere=*/true}}, o);
+  ASSERT_TRUE(e.ok()) << e.message();
+  for (int c = 0; c < 3; ++c) {
+    const double dc = std::sqrt(4.0 * kPi) * field.sky[c];
+    EXPECT_NEAR(e->sh[0].c[0][c], dc, 0.005 * dc);
+    for (int k = 1; k < 4; ++k) EXPECT_NEAR(e->sh[0].c[size_t(k)][c], 0.0, 1e-5 * dc);
+  }
+}
+
+// An equirect sky with a different colour in every direction: the GL projection equals the CPU one
+// (cube_sh.h) over the same texel centres, which checks every face's orientation.
+TEST(GlCapture, EquirectSkyMatchesCpuProjection) {
+  Scene empty;
+  GL_CAPTURE_OR_SKIP(gl, empty);
+  GlRadianceScene field;
+  Sky sky;
+  sky.type = SkyType::Image;
+  sky.imageWidth = 64;
+  sky.imageHeight = 32;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) {
+      sky.imageRgb.push_back(float(x) / 64.0f);
+      sky.imageRgb.push_back(float(y) / 32.0f);
+      sky.imageRgb.push_back(x < 16 ? 2.0f : 0.25f);
+    }
+  field.skyWidth = sky.imageWidth;
+  field.skyHeight = sky.imageHeight;
+  field.skyRgb = sky.imageRgb;
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  CaptureOptions o;
+  o.cubeResolution = 16;
+  auto r = gl.capture({{{0, 0, 0}, {0, 1, 0}, true}}, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  const CubeLayout layout = makeCubeLayout(16);
+  std::vector<glm::vec3> L;
+  for (const glm::vec3& d : layout.centres) L.push_back(skyRadiance(sky, d));
+  const glim::math::Sh1Rgb ref = projectCubeToSh(layout, L.data());
+  for (int k = 0; k < 4; ++k)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(r->sh[0].c[size_t(k)][c], ref.c[size_t(k)][c], 2e-3 * std::max(1.0f, std::abs(ref.c[0][c])))
+          << "coefficient " << k << " channel " << c;
+}
+
+// Points on the gazebo's triangles (seeded), normals from the triangles.
+std::vector<CapturePoint> surfacePoints(const Scene& s, size_t count, uint32_t seed) {
+  struct Tri { glm::vec3 a, b, c; };
+  std::vector<Tri> tris;
+  for (const Instance& inst : s.instances) {
+    if (inst.dynamic || inst.mesh < 0) continue;
+    for (const Primitive& p : s.meshes[size_t(inst.mesh)].primitives)
+      for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+        auto w = [&](uint32_t i) { return glm::vec3(inst.transform * glm::vec4(p.positions[i], 1.0f)); };
+        tris.push_back({w(p.indices[t]), w(p.indices[t + 1]), w(p.indices[t + 2])});
+      }
+  }
+  std::vector<CapturePoint> pts;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, tris.size() - 1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  while (pts.size() < count) {
+    const Tri& t = tris[pick(rng)];
+    const glm::vec3 n = glm::cross(t.b - t.a, t.c - t.a);
+    if (!(glm::length(n) > 1e-8f)) continue;
+    float r1 = u(rng), r2 = u(rng);
+    if (r1 + r2 > 1.0f) { r1 = 1.0f - r1; r2 = 1.0f - r2; }
+    pts.push_back({t.a + r1 * (t.b - t.a) + r2 * (t.c - t.a), glm::normalize(n)});
+  }
+  return pts;
+}
+
+// Sky visibility of the gazebo (unit sky, black geometry) by both backends at the same cube
+// resolution and the same directions (texel centres): open fraction = DC / (Y0·2π). They differ
+// where a texel centre's ray and the rasteriser's coverage rule disagree on a silhouette edge
+// (ray-triangle intersection against GL's top-left fill rule, edge to edge, with watertight meshes
+// both close the gaps), near the eye (the GL near plane drops what is closer than 1 % of the normal
+// offset; Embree starts at t = 0) and in float precision of the projection (the GL path takes the
+// direction from the rasterised pixel centre, the Embree path from the texel centre in float).
+// Each texel's footprint is the same: one sample at its centre for both.
+TEST(GlCapture, GazeboSkyVisibilityMatchesEmbree) {
+  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
+  auto scene = importScene(path);
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  GL_CAPTURE_OR_SKIP(gl, *scene);
+  GlRadianceScene field;
+  field.sky = glm::vec3(1.0f);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  auto embree = makeEmbreeCapture(*scene);
+  ASSERT_TRUE(embree.ok()) << embree.message();
+  const std::vector<CapturePoint> pts = surfacePoints(*scene, 300, 5);
+  CaptureOptions o;
+  o.cubeResolution = 16;
+  o.occlusionOnly = true;
+  auto g = gl.capture(pts, o);
+  ASSERT_TRUE(g.ok()) << g.message();
+  const CaptureResult e = (*embree)->capture(pts, [](const SurfaceHit& h, const glm::vec3&) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
+  }, o);
+  const double norm = glim::math::kShY0 * 2.0 * kPi;
+  double se = 0.0, worst = 0.0, meanOpen = 0.0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double a = g->sh[i].c[0].x / norm, b = e.sh[i].c[0].x / norm;
+    se += (a - b) * (a - b);
+    worst = std::max(worst, std::abs(a - b));
+    meanOpen += b / double(pts.size());
+  }
+  const double rmse = std::sqrt(se / double(pts.size()));
+  std::printf("gazebo open fraction, %zu points, N = 16: mean %.4f, RMSE GL - Embree %.5f, worst %.4f, GL rays %llu, Embree rays %llu\n",
+              pts.size(), meanOpen, rmse, worst, (unsigned long long)g->stats.rays, (unsigned long long)e.stats.rays);
+  EXPECT_LE(rmse, 0.003);
+  EXPECT_EQ(g->stats.rays, e.stats.rays) << "the same texels above each normal";
+  EXPECT_GT(meanOpen, 0.1);
+  EXPECT_LT(meanOpen, 0.95);
+}
+
+// The same bytes twice on one driver (two captures of one GlCapture, and a second GlCapture).
+TEST(GlCapture, SameBytesTwice) {
+  Scene s;
+  const int lit = glim::test::addMaterial(s, glm::vec3(0.5f), glm::vec3(0.3f, 2.0f, 0.1f));
+  const int plain = glim::test::addMaterial(s, glm::vec3(0.5f));
+  glim::test::addGround(s, 20.0f, plain);
+  glim::test::addBox(s, {-1, 0, -1}, {1, 2, 1}, /*inward=*/false, lit);
+  glim::test::addBox(s, {2, 0, -3}, {4, 1, 3}, /*inward=*/false, plain);
+  GlRadianceScene field;
+  field.emissiveFromScene(s);
+  field.sky = glm::vec3(0.4f, 0.6f, 1.0f);
+  GlRadiancePage page;
+  page.width = page.height = 16;
+  for (int k = 0; k < 16 * 16 * 3; ++k) page.rgb.push_back(float(k % 7) * 0.1f);
+  field.pages.push_back(page);
+  field.instances = {{0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)},
+                     {-1, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)},
+                     {0, glm::vec2(0.5f), glm::vec2(0.25f), glm::vec3(0.05f)}};
+  std::vector<CapturePoint> pts;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(-6.0f, 6.0f);
+  for (int i = 0; i < 200; ++i) pts.push_back({{u(rng), 0.0f, u(rng)}, {0, 1, 0}, i % 10 == 0});
+  CaptureOptions o;
+  o.cubeResolution = 12;
+  GL_CAPTURE_OR_SKIP(gl, s);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  auto a = gl.capture(pts, o);
+  auto b = gl.capture(pts, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  GL_CAPTURE_OR_SKIP(gl2, s);
+  ASSERT_TRUE(gl2.setRadiance(field).ok());
+  auto c = gl2.capture(pts, o);
+  ASSERT_TRUE(c.ok());
+  const size_t bytes = pts.size() * sizeof(glim::math::Sh1Rgb);
+  EXPECT_EQ(std::memcmp(a->sh.data(), b->sh.data(), bytes), 0);
+  EXPECT_EQ(std::memcmp(a->sh.data(), c->sh.data(), bytes), 0);
+  EXPECT_EQ(std::memcmp(a->backFaceFraction.data(), c->backFaceFraction.data(), pts.size() * sizeof(float)), 0);
+  double sum = 0.0;
+  for (const auto& sh : a->sh) sum += sh.c[0].y;
+  EXPECT_GT(sum, 0.0) << "the scene is not black";
+}
+
+TEST(GlCapture, RefusesSamplersItDoesNotRender) {
+  Scene s;
+  GL_CAPTURE_OR_SKIP(gl, s);
+  CaptureOptions o;
+  o.jitter = true;
+  EXPECT_FALSE(gl.capture({{}}, o).ok());
+  o.jitter = false;
+  o.sampler = CaptureSampler::Hemisphere;
+  EXPECT_FALSE(gl.capture({{}}, o).ok());
+}
+
+}  // namespace
