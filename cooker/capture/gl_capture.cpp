@@ -265,6 +265,11 @@ struct GlCapture::Impl {
   gfx::Texture weightTex, centreTex;
   CubeLayout layout;
   std::string info;
+  struct Targets {
+    Target atlas, rowSums, faceSums, pointSums;
+  };
+  std::unique_ptr<Targets> targets;
+  glm::ivec3 targetsKey{0};
 
   Status build(const Scene& scene);
   Status uploadLayout(int n);
@@ -359,6 +364,7 @@ GlCapture::~GlCapture() {
     m.vbo.reset(); m.ibo.reset(); m.vao.reset(); m.emptyVao.reset();
     m.field.reset(); m.instanceTex.reset(); m.materialTex.reset(); m.skyTex.reset();
     m.weightTex.reset(); m.centreTex.reset();
+    m.targets.reset();
     m.context->releaseCurrent();
   }
 }
@@ -486,14 +492,26 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
   const int cols = std::max(1, std::min({batch, maxSize / n, 64}));
   const int rows = std::max(1, std::min((batch + cols - 1) / cols, maxSize / (6 * n)));
   const int perBatch = cols * rows;
-  auto atlas = makeTarget(cols * n, rows * 6 * n, 1, true, "the face atlas");
-  if (!atlas) return atlas.error();
-  auto rowSums = makeTarget(cols, rows * 6 * n, 4, false, "the row sums");
-  if (!rowSums) return rowSums.error();
-  auto faceSums = makeTarget(cols, rows * 6, 4, false, "the face sums");
-  if (!faceSums) return faceSums.error();
-  auto pointSums = makeTarget(cols, rows, 4, false, "the point sums");
-  if (!pointSums) return pointSums.error();
+  // The targets stay from one call to the next of the same tile grid (a bake calls the capture once
+  // per batch of texels with the same resolution): allocating and first touching them costs more
+  // than a batch's reduction.
+  if (!m.targets || m.targetsKey != glm::ivec3(cols, rows, n)) {
+    m.targets.reset();
+    auto atlasT = makeTarget(cols * n, rows * 6 * n, 1, true, "the face atlas");
+    if (!atlasT) return atlasT.error();
+    auto rowT = makeTarget(cols, rows * 6 * n, 4, false, "the row sums");
+    if (!rowT) return rowT.error();
+    auto faceT = makeTarget(cols, rows * 6, 4, false, "the face sums");
+    if (!faceT) return faceT.error();
+    auto pointT = makeTarget(cols, rows, 4, false, "the point sums");
+    if (!pointT) return pointT.error();
+    m.targets = std::make_unique<Impl::Targets>(Impl::Targets{std::move(*atlasT), std::move(*rowT), std::move(*faceT), std::move(*pointT)});
+    m.targetsKey = glm::ivec3(cols, rows, n);
+  }
+  Target* atlas = &m.targets->atlas;
+  Target* rowSums = &m.targets->rowSums;
+  Target* faceSums = &m.targets->faceSums;
+  Target* pointSums = &m.targets->pointSums;
 
   CaptureResult result;
   result.sh.resize(points.size());

@@ -5,6 +5,12 @@ if(GLIM_BENCHMARKS)
   target_compile_definitions(bench_capture PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
 endif()
 
+# The GL raster capture (llvmpipe here) next to Embree on bench_capture's points (docs/performance.md
+# "GL raster capture"). Prints a table; asserts no time.
+glim_add_executable(bench_gl_capture bench_gl_capture.cpp)
+target_link_libraries(bench_gl_capture PRIVATE glim_gl_capture glim_capture glim_import)
+target_compile_definitions(bench_gl_capture PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
+
 # Sky occlusion of lightmapper.h's gazebo: time and error per sampler (docs/performance.md).
 glim_add_executable(bench_gazebo bench_gazebo.cpp)
 target_link_libraries(bench_gazebo PRIVATE glim_radiosity glim_texels glim_atlas glim_capture glim_import)
