@@ -265,6 +265,14 @@ struct GlCapture::Impl {
   gfx::Texture weightTex, centreTex;
   CubeLayout layout;
   std::string info;
+  // Runs of kClusterTriangles consecutive triangles of the index buffer with their world bounds:
+  // each face's draw skips the clusters wholly outside its frustum or below the point's surface.
+  struct Cluster {
+    glm::vec3 lo, hi;
+    GLsizei first = 0, count = 0;  // indices
+  };
+  static constexpr size_t kClusterTriangles = 32;
+  std::vector<Cluster> clusters;
   struct Targets {
     Target atlas, rowSums, faceSums, pointSums;
   };
@@ -314,6 +322,19 @@ Status GlCapture::Impl::build(const Scene& scene) {
   GLuint vaos[2] = {0, 0};
   glGenVertexArrays(2, vaos);
   vao = gfx::VertexArray(vaos[0]);
+  for (size_t t = 0; t < indices.size() / 3; t += kClusterTriangles) {
+    Cluster c;
+    c.first = GLsizei(t * 3);
+    c.count = GLsizei(std::min(kClusterTriangles, indices.size() / 3 - t) * 3);
+    c.lo = c.hi = glm::vec3(vertices[indices[t * 3]].position[0], vertices[indices[t * 3]].position[1],
+                            vertices[indices[t * 3]].position[2]);
+    for (GLsizei k = 0; k < c.count; ++k) {
+      const float* q = vertices[indices[size_t(c.first + k)]].position;
+      c.lo = glm::min(c.lo, glm::vec3(q[0], q[1], q[2]));
+      c.hi = glm::max(c.hi, glm::vec3(q[0], q[1], q[2]));
+    }
+    clusters.push_back(c);
+  }
   emptyVao = gfx::VertexArray(vaos[1]);
   vbo = gfx::makeBuffer();
   ibo = gfx::makeBuffer();
@@ -598,7 +619,36 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
         glUniform1i(uFront, frontIsCcw[f]);
         glViewport(tx * n, (ty * 6 + f) * n, n, n);
-        glDrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
+        // Only the clusters that can cover a texel of this face: a cluster whose bounds lie wholly
+        // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A), or (a
+        // hemisphere point) wholly on or below the plane through the eye normal to n, whose texels
+        // the reduction drops, is skipped. Culled triangles draw no fragment of this face, and the
+        // rest keep their order: the same pixels as drawing everything. Consecutive visible
+        // clusters are drawn as one range.
+        const glm::vec3 planes[5] = {ax.a - ax.u, ax.a + ax.u, ax.a - ax.v, ax.a + ax.v, p.normal};
+        const int planeCount = p.fullSphere ? 4 : 5;
+        GLsizei runFirst = 0, runCount = 0;
+        for (const Impl::Cluster& c : m.clusters) {
+          const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
+          bool outside = false;
+          for (int q = 0; q < planeCount && !outside; ++q) {
+            const glm::vec3& pl = planes[q];
+            // The box corner furthest along the plane's normal.
+            const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);
+            outside = glm::dot(far, pl) < (q == 4 ? 0.0f : -1e-4f * (glm::length(far) + 1e-3f));
+          }
+          if (outside) continue;
+          if (runCount > 0 && runFirst + runCount == c.first) {
+            runCount += c.count;
+            continue;
+          }
+          if (runCount > 0)
+            glDrawElements(GL_TRIANGLES, runCount, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(runFirst) * sizeof(uint32_t)));
+          runFirst = c.first;
+          runCount = c.count;
+        }
+        if (runCount > 0)
+          glDrawElements(GL_TRIANGLES, runCount, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(runFirst) * sizeof(uint32_t)));
       }
     }
     glBindVertexArray(0);
