@@ -2,8 +2,9 @@
 // each as L1 SH RGB, by capturing an N×N-per-face cube map around it. What a ray
 // sees is the caller's business (a RadianceFn: sky on a miss, the current pass's
 // outgoing radiance on a hit), so one backend serves every radiosity pass and the
-// probes. Backends: rays through Embree (embree_capture.h); a GL raster backend,
-// rendering cube maps on the GPU, as docs/bake.md "Capture" describes, can come later behind this interface.
+// probes. Backends: rays through Embree (embree_capture.h). The GL raster backend (gl_capture.h),
+// rendering cube maps on the GPU, reads the pass's radiance as textures (GlRadianceScene), not a
+// RadianceFn, so it is not behind this interface yet (docs/bake.md "GL raster capture").
 #pragma once
 
 #include <cstdint>

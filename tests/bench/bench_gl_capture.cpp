@@ -5,7 +5,7 @@
 // sampler traces; the GL backend shades the same texels), median of --reps runs, and the open-fraction
 // RMSE of GL against Embree. Then the GL time per point projected to lightmapper.h's job (255,779
 // gazebo texels at hemicube 64, every texel captured: its 131–138 s row without interpolation).
-// Run: build/bin/bench_gl_capture [--points 2000] [--reps 3] [--res 16,32,64]
+// Run: build/bin/bench_gl_capture [--points 2000] [--reps 3] [--res 16,32,64] [--batch 512 (points per atlas)]
 // llvmpipe's thread count is LP_NUM_THREADS (default: the cores); the Embree rows use 2 threads.
 #include <algorithm>
 #include <chrono>
@@ -57,9 +57,11 @@ int main(int argc, char** argv) {
   size_t count = 2000;
   int reps = 3;
   std::vector<int> resolutions = {16, 32, 64};
+  GlCaptureSetup setup;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--points") count = size_t(std::atol(argv[i + 1]));
+    else if (a == "--batch") setup.maxPointsPerBatch = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--reps") reps = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--res") {
       resolutions.clear();
@@ -74,7 +76,7 @@ int main(int argc, char** argv) {
   }
   auto scene = importScene(path);
   if (!scene) { std::fprintf(stderr, "%s\n", scene.message().c_str()); return 1; }
-  auto gl = GlCapture::create(*scene);
+  auto gl = GlCapture::create(*scene, setup);
   if (!gl) { std::fprintf(stderr, "%s\n", gl.message().c_str()); return 1; }
   GlRadianceScene field;
   field.sky = glm::vec3(1.0f);
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
       se += d * d;
     }
     const double s = median(t);
-    std::printf("| GL (%s) | %d | %.0f | %.3f | %.0f | %.2f M | %.5f |\n", "llvmpipe or the context's device", n,
+    std::printf("| GL raster, the context above | %d | %.0f | %.3f | %.0f | %.2f M | %.5f |\n", n,
                 double(g.stats.rays) / double(pts.size()), s, double(pts.size()) / s, double(g.stats.rays) / s / 1e6,
                 std::sqrt(se / double(pts.size())));
     if (n == 64)
