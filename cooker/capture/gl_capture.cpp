@@ -631,7 +631,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         for (const Impl::Cluster& c : m.clusters) {
           const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
           bool outside = false;
-          for (int q = 0; q < planeCount && !outside; ++q) {
+          for (int q = 0; m.setup.cullClusters && q < planeCount && !outside; ++q) {
             const glm::vec3& pl = planes[q];
             // The box corner furthest along the plane's normal.
             const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);

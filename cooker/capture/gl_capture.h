@@ -72,6 +72,9 @@ struct GlCaptureSetup {
   // t = 0). Depth is the linear distance (gl_FragDepth = |p − eye| / far), so this does not
   // cost depth precision; it only drops what is closer than 1 % of the offset.
   float nearFraction = 0.01f;
+  // Per face, skip the clusters of 32 consecutive triangles that lie wholly outside its frustum or
+  // below a hemisphere point's surface (the same pixels either way; tested).
+  bool cullClusters = true;
   bool debugContext = false;
 };
 

@@ -281,6 +281,59 @@ TEST(GlCapture, SameBytesTwice) {
   EXPECT_GT(sum, 0.0) << "the scene is not black";
 }
 
+// Per-face cluster culling draws the same pixels as drawing everything: a field of small boxes
+// (each box's 12 triangles consecutive, so clusters are local) around emissive-and-sky points.
+TEST(GlCapture, ClusterCullingKeepsTheSameBytes) {
+  Scene s;
+  const int lit = glim::test::addMaterial(s, glm::vec3(0.5f), glm::vec3(0.2f, 0.9f, 0.4f));
+  Primitive field;
+  field.material = lit;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int gz = 0; gz < 14; ++gz)
+    for (int gx = 0; gx < 14; ++gx) {
+      const glm::vec3 lo(float(gx) - 7.0f + 0.2f * u(rng), 1.5f * u(rng) - 0.5f, float(gz) - 7.0f + 0.2f * u(rng));
+      const glm::vec3 hi = lo + glm::vec3(0.3f + 0.3f * u(rng), 0.2f + 1.5f * u(rng), 0.3f + 0.3f * u(rng));
+      Scene one;
+      glim::test::addClosedBox(one, lo, hi, /*inward=*/false);
+      const Primitive& b = one.meshes[0].primitives[0];
+      const uint32_t base = uint32_t(field.positions.size());
+      field.positions.insert(field.positions.end(), b.positions.begin(), b.positions.end());
+      for (uint32_t i : b.indices) field.indices.push_back(base + i);
+    }
+  Mesh mesh;
+  mesh.primitives.push_back(field);
+  s.meshes.push_back(mesh);
+  Instance inst;
+  inst.mesh = 0;
+  s.instances.push_back(inst);
+  GlRadianceScene radiance;
+  radiance.emissiveFromScene(s);
+  radiance.sky = glm::vec3(1.0f, 0.5f, 0.25f);
+  std::vector<CapturePoint> pts;
+  for (int i = 0; i < 60; ++i)
+    pts.push_back({{u(rng) * 12.0f - 6.0f, u(rng) * 1.2f, u(rng) * 12.0f - 6.0f},
+                   glm::normalize(glm::vec3(u(rng) - 0.5f, u(rng), u(rng) - 0.5f)), i % 4 == 0});
+  CaptureOptions o;
+  o.cubeResolution = 16;
+  auto culled = GlCapture::create(s);
+  if (!culled) GTEST_SKIP() << culled.message();
+  GlCaptureSetup all;
+  all.cullClusters = false;
+  auto plain = GlCapture::create(s, all);
+  ASSERT_TRUE(plain.ok()) << plain.message();
+  ASSERT_TRUE((*culled)->setRadiance(radiance).ok());
+  ASSERT_TRUE((*plain)->setRadiance(radiance).ok());
+  auto a = (*culled)->capture(pts, o);
+  auto b = (*plain)->capture(pts, o);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(std::memcmp(a->sh.data(), b->sh.data(), pts.size() * sizeof(glim::math::Sh1Rgb)), 0);
+  EXPECT_EQ(std::memcmp(a->backFaceFraction.data(), b->backFaceFraction.data(), pts.size() * sizeof(float)), 0);
+  double sky = 0.0;
+  for (const auto& sh : a->sh) sky += sh.c[0].z;
+  EXPECT_GT(sky, 0.0);
+}
+
 TEST(GlCapture, RefusesSamplersItDoesNotRender) {
   Scene s;
   GL_CAPTURE_OR_SKIP(gl, s);
