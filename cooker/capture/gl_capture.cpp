@@ -566,6 +566,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    if (m.setup.cullClusters) glEnable(GL_SCISSOR_TEST);
     glUseProgram(m.render->name());
     glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_field")));
     glBindTexture(GL_TEXTURE_2D, m.field.get());
@@ -619,6 +620,35 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
         glUniform1i(uFront, frontIsCcw[f]);
         glViewport(tx * n, (ty * 6 + f) * n, n, n);
+        if (m.setup.cullClusters) {
+          // Scissor to the texels the reduction keeps: on a hemisphere point's face, those whose
+          // centre is above the surface lie in the half-plane n·A + s·n·U + t·n·V > 0 of face
+          // coordinates; the scissor is the bounding box of the face square clipped to it, one
+          // texel wider each side. The texels outside keep the clear and are dropped anyway.
+          int i0 = 0, i1 = n - 1, j0 = 0, j1 = n - 1;
+          if (!p.fullSphere) {
+            const float c0 = glm::dot(ax.a, p.normal), cs = glm::dot(ax.u, p.normal), ct = glm::dot(ax.v, p.normal);
+            const glm::vec2 sq[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+            glm::vec2 lo(2.0f), hi(-2.0f);
+            for (int c = 0; c < 4; ++c) {
+              const glm::vec2 a0 = sq[c], a1 = sq[(c + 1) % 4];
+              const float f0 = c0 + cs * a0.x + ct * a0.y, f1 = c0 + cs * a1.x + ct * a1.y;
+              if (f0 >= 0.0f) { lo = glm::min(lo, a0); hi = glm::max(hi, a0); }
+              if ((f0 < 0.0f) != (f1 < 0.0f)) {
+                const glm::vec2 x = a0 + (a1 - a0) * (f0 / (f0 - f1));
+                lo = glm::min(lo, x);
+                hi = glm::max(hi, x);
+              }
+            }
+            const float h = 2.0f / float(n);
+            i0 = std::max(0, int(std::floor((lo.x + 1.0f) / h)) - 1);
+            i1 = std::min(n - 1, int(std::ceil((hi.x + 1.0f) / h)) + 1);
+            j0 = std::max(0, int(std::floor((lo.y + 1.0f) / h)) - 1);
+            j1 = std::min(n - 1, int(std::ceil((hi.y + 1.0f) / h)) + 1);
+            if (i1 < i0 || j1 < j0) continue;
+          }
+          glScissor(tx * n + i0, (ty * 6 + f) * n + j0, i1 - i0 + 1, j1 - j0 + 1);
+        }
         // Only the clusters that can cover a texel of this face: a cluster whose bounds lie wholly
         // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A), or (a
         // hemisphere point) wholly on or below the plane through the eye normal to n, whose texels
@@ -652,6 +682,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
       }
     }
     glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     gfx::Texture pointsTex = floatTexture(cols, rows, pointData.data());
 
