@@ -10,6 +10,8 @@ endif()
 glim_add_executable(bench_gl_capture bench_gl_capture.cpp)
 target_link_libraries(bench_gl_capture PRIVATE glim_gl_capture glim_capture glim_import)
 target_compile_definitions(bench_gl_capture PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
+add_test(NAME bench_gl_capture_runs COMMAND bench_gl_capture --reps 1 --res 4 --points 20)
+glim_label_test(bench_gl_capture_runs bench gl)
 
 # Sky occlusion of lightmapper.h's gazebo: time and error per sampler (docs/performance.md).
 glim_add_executable(bench_gazebo bench_gazebo.cpp)
