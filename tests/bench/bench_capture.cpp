@@ -13,6 +13,7 @@
 #include "cooker/capture/cube_sh.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/import/import.h"
+#include "tests/support/surface_points.h"
 
 namespace {
 
@@ -54,22 +55,7 @@ const Scene& benchScene() {
 
 // Points on the scene's triangles, normals from the triangles.
 std::vector<CapturePoint> benchPoints(size_t count) {
-  const Scene& s = benchScene();
-  std::vector<CapturePoint> pts;
-  std::mt19937 rng(9);
-  const Primitive& p = s.meshes[0].primitives[0];
-  std::uniform_int_distribution<size_t> tri(0, p.indices.size() / 3 - 1);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  while (pts.size() < count) {
-    size_t t = tri(rng);
-    glm::vec3 a = p.positions[p.indices[t * 3]], b = p.positions[p.indices[t * 3 + 1]], c = p.positions[p.indices[t * 3 + 2]];
-    glm::vec3 n = glm::cross(b - a, c - a);
-    if (glm::length(n) <= 0.0f) continue;
-    float r1 = u(rng), r2 = u(rng);
-    if (r1 + r2 > 1.0f) { r1 = 1.0f - r1; r2 = 1.0f - r2; }
-    pts.push_back({a + r1 * (b - a) + r2 * (c - a), glm::normalize(n), false});
-  }
-  return pts;
+  return glim::test::surfacePoints(benchScene().meshes[0].primitives[0], count);
 }
 
 constexpr int kCube = 16;

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tests/support/lightmap_bake.h"
 #include "tests/support/scene_builders.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/radiosity/radiosity.h"
@@ -22,29 +23,13 @@ using glim::test::addGround;
 using glim::test::addMaterial;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Baked {
-  TexelSet texels;
-  LightmapLighting lighting;
-  std::vector<std::vector<glm::vec3>> irradiance;
-  size_t instanced = 0;  // placements traced as Embree instances
-};
+using Baked = glim::test::BakedLightmap;
 
 Baked bake(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro, bool instancing) {
-  Baked b;
-  AtlasOptions ao;
-  ao.texelsPerMeter = texelsPerMeter;
-  auto atlas = packAtlas(s, ao);
-  EXPECT_TRUE(atlas.ok()) << atlas.message();
-  b.texels = rasterizeTexels(s, *atlas);
   EmbreeSceneOptions eo;
   eo.instancing = instancing;
   eo.instancingMinTriangles = 0;  // these meshes are small: instance them all the same
-  auto capture = makeEmbreeCapture(s, eo);
-  EXPECT_TRUE(capture.ok()) << capture.message();
-  invalidateBackFacingTexels(b.texels, **capture, {});
-  b.lighting = bakeLightmap(s, *atlas, b.texels, **capture, ro);
-  b.irradiance = accumulatedIrradiance(b.lighting, b.texels);
-  return b;
+  return glim::test::bakeLightmapOf(s, texelsPerMeter, ro, eo);
 }
 
 // Places the mesh of instance `of` again under `transform`; returns the new instance's index.

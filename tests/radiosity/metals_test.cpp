@@ -16,6 +16,7 @@
 #include "cooker/radiosity/metal_environment.h"
 #include "cooker/radiosity/radiosity.h"
 #include "runtime/math/environment.h"
+#include "tests/support/lightmap_bake.h"
 #include "tests/support/scene_builders.h"
 
 namespace {
@@ -25,27 +26,10 @@ using glim::test::addBox;
 using glim::test::addMaterial;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Baked {
-  AtlasLayout atlas;
-  TexelSet texels;
-  LightmapLighting lighting;
-  std::vector<std::vector<glm::vec3>> irradiance;
-};
+using Baked = glim::test::BakedLightmap;
 
-Baked bake(const Scene& s, float texelsPerMeter, RadiosityOptions ro) {
-  Baked b;
-  AtlasOptions ao;
-  ao.texelsPerMeter = texelsPerMeter;
-  auto atlas = packAtlas(s, ao);
-  EXPECT_TRUE(atlas.ok());
-  b.atlas = *atlas;
-  b.texels = rasterizeTexels(s, b.atlas);
-  auto capture = makeEmbreeCapture(s);
-  EXPECT_TRUE(capture.ok());
-  invalidateBackFacingTexels(b.texels, **capture, {});
-  b.lighting = bakeLightmap(s, b.atlas, b.texels, **capture, ro);
-  b.irradiance = accumulatedIrradiance(b.lighting, b.texels);
-  return b;
+Baked bake(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro) {
+  return glim::test::bakeLightmapOf(s, texelsPerMeter, ro);
 }
 
 int addMetal(Scene& s, glm::vec3 base, float roughness, float metallic = 1.0f, glm::vec3 emissive = glm::vec3(0.0f)) {

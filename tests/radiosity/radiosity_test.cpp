@@ -6,6 +6,7 @@
 #include <cstring>
 #include <utility>
 
+#include "tests/support/lightmap_bake.h"
 #include "tests/support/scene_builders.h"
 #include "cooker/capture/embree_capture.h"
 #include "cooker/radiosity/bounce_convergence.h"
@@ -21,27 +22,10 @@ using glim::test::addMaterial;
 using glim::test::mergeLastTwoInstances;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Baked {
-  AtlasLayout atlas;
-  TexelSet texels;
-  LightmapLighting lighting;
-  std::vector<std::vector<glm::vec3>> irradiance;
-};
+using Baked = glim::test::BakedLightmap;
 
-Baked bake(const Scene& s, float texelsPerMeter, RadiosityOptions ro) {
-  Baked b;
-  AtlasOptions ao;
-  ao.texelsPerMeter = texelsPerMeter;
-  auto atlas = packAtlas(s, ao);
-  EXPECT_TRUE(atlas.ok());
-  b.atlas = *atlas;
-  b.texels = rasterizeTexels(s, b.atlas);
-  auto capture = makeEmbreeCapture(s);
-  EXPECT_TRUE(capture.ok());
-  invalidateBackFacingTexels(b.texels, **capture, {});
-  b.lighting = bakeLightmap(s, b.atlas, b.texels, **capture, ro);
-  b.irradiance = accumulatedIrradiance(b.lighting, b.texels);
-  return b;
+Baked bake(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro) {
+  return glim::test::bakeLightmapOf(s, texelsPerMeter, ro);
 }
 
 // The same bake on threadsA and on threadsB threads (determinism tests).
