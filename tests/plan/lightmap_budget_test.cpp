@@ -23,6 +23,9 @@
 #include "cooker/plan/lightmap_policy.h"
 #include "cooker/radiosity/radiosity.h"
 #include "cooker/texels/texels.h"
+#include "tests/support/run_tool.h"
+
+using glim::test::runCommand;
 
 namespace {
 
@@ -45,17 +48,12 @@ Scene room() {
   return s;
 }
 
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // The generated sample courtyard (glim-make-sample), imported without its images.
 std::optional<Scene> courtyard() {
   const std::string bin = std::string(GLIM_BIN_DIR) + "/glim-make-sample";
   if (!std::filesystem::exists(bin)) return std::nullopt;
   const std::string dir = testing::TempDir() + "/budget_courtyard";
-  if (!std::filesystem::exists(dir + "/courtyard.gltf") && run(bin + " courtyard -o " + dir + " > /dev/null") != 0)
+  if (!std::filesystem::exists(dir + "/courtyard.gltf") && runCommand(bin + " courtyard -o " + dir + " > /dev/null") != 0)
     return std::nullopt;
   ImportOptions io;
   io.loadImages = false;

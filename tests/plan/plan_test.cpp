@@ -21,6 +21,10 @@
 #include "cooker/pack/encode_level.h"
 #include "cooker/plan/bake_plan.h"
 #include "cooker/plan/option_table.h"
+#include "tests/support/run_tool.h"
+
+using glim::test::runCommand;
+using glim::test::readFile;
 
 namespace {
 
@@ -359,51 +363,39 @@ TEST(BakeTargets, OneBakePackedPerTargetEqualsSingleTargetBakes) {
 }
 
 // glimcook plan / bake on a generated level, as a user runs them.
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(PlanCli, JsonIsStableAndErrorsExitOne) {
   const std::string bin = std::string(GLIM_BIN_DIR);
   if (!std::filesystem::exists(bin + "/glimcook") || !std::filesystem::exists(bin + "/glim-make-sample"))
     GTEST_SKIP() << "glimcook not built";
   const std::string dir = testing::TempDir() + "/plan_cli";
   std::filesystem::create_directories(dir);
-  ASSERT_EQ(run(bin + "/glim-make-sample courtyard -o " + dir + "/c > /dev/null"), 0);
+  ASSERT_EQ(runCommand(bin + "/glim-make-sample courtyard -o " + dir + "/c > /dev/null"), 0);
   const std::string scene = dir + "/c/courtyard.gltf";
   const std::string plan = bin + "/glimcook plan " + scene + " --quality draft --json --rays-per-second 5e6";
-  ASSERT_EQ(run(plan + " > " + dir + "/a.json"), 0);
-  ASSERT_EQ(run(plan + " --threads 1 > " + dir + "/b.json"), 0);
-  const std::string a = slurp(dir + "/a.json");
-  EXPECT_EQ(a, slurp(dir + "/b.json"));
+  ASSERT_EQ(runCommand(plan + " > " + dir + "/a.json"), 0);
+  ASSERT_EQ(runCommand(plan + " --threads 1 > " + dir + "/b.json"), 0);
+  const std::string a = readFile(dir + "/a.json");
+  EXPECT_EQ(a, readFile(dir + "/b.json"));
   for (const char* key : {"\"effects\"", "\"emissive-pass\"", "\"estimate\"", "\"raysPerPass\"", "\"timing\"", "\"instances\""})
     EXPECT_NE(a.find(key), std::string::npos) << key;
-  EXPECT_EQ(run(bin + "/glimcook plan " + scene + " --cube-res 0 2> " + dir + "/err.txt"), 1);
-  EXPECT_NE(slurp(dir + "/err.txt").find("--cube-res must be an integer in [1, 512]"), std::string::npos);
-  EXPECT_EQ(run(bin + "/glimcook bake " + scene + " -o " + dir + "/x.glim --frobnicate 2> " + dir + "/err2.txt"), 1);
-  EXPECT_NE(slurp(dir + "/err2.txt").find("unknown option --frobnicate"), std::string::npos);
+  EXPECT_EQ(runCommand(bin + "/glimcook plan " + scene + " --cube-res 0 2> " + dir + "/err.txt"), 1);
+  EXPECT_NE(readFile(dir + "/err.txt").find("--cube-res must be an integer in [1, 512]"), std::string::npos);
+  EXPECT_EQ(runCommand(bin + "/glimcook bake " + scene + " -o " + dir + "/x.glim --frobnicate 2> " + dir + "/err2.txt"), 1);
+  EXPECT_NE(readFile(dir + "/err2.txt").find("unknown option --frobnicate"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.glim"));
   // Bake once for two targets; verify prints the plan stored in each level.
   const std::string small = " --texels-per-meter 1 --cube-res 4 --bounces 1 --shadow-map-res 512";
-  ASSERT_EQ(run(bin + "/glimcook bake " + scene + small + " --target ios,pc -o " + dir + "/levels > " + dir + "/bake.txt 2>&1"), 0)
-      << slurp(dir + "/bake.txt");
-  EXPECT_NE(slurp(dir + "/bake.txt").find("lighting shared with an earlier target"), std::string::npos);
-  ASSERT_EQ(run(bin + "/glimcook verify " + dir + "/levels/courtyard-ios.glim > " + dir + "/verify.txt"), 0);
-  const std::string verify = slurp(dir + "/verify.txt");
+  ASSERT_EQ(runCommand(bin + "/glimcook bake " + scene + small + " --target ios,pc -o " + dir + "/levels > " + dir + "/bake.txt 2>&1"), 0)
+      << readFile(dir + "/bake.txt");
+  EXPECT_NE(readFile(dir + "/bake.txt").find("lighting shared with an earlier target"), std::string::npos);
+  ASSERT_EQ(runCommand(bin + "/glimcook verify " + dir + "/levels/courtyard-ios.glim > " + dir + "/verify.txt"), 0);
+  const std::string verify = readFile(dir + "/verify.txt");
   EXPECT_NE(verify.find("plan:\n  emissive-pass: on - "), std::string::npos) << verify;
   EXPECT_NE(verify.find("  dynamic-shadow: on - "), std::string::npos) << verify;
-  ASSERT_EQ(run(bin + "/glimcook verify --json " + dir + "/levels/courtyard-pc.glim > " + dir + "/verify.json"), 0);
-  EXPECT_NE(slurp(dir + "/verify.json").find("\"plan\": {\"version\":1,"), std::string::npos);
-  EXPECT_EQ(run(bin + "/glimcook bake --help > " + dir + "/help.txt"), 0);
-  EXPECT_NE(slurp(dir + "/help.txt").find("--interpolation-threshold T"), std::string::npos);
+  ASSERT_EQ(runCommand(bin + "/glimcook verify --json " + dir + "/levels/courtyard-pc.glim > " + dir + "/verify.json"), 0);
+  EXPECT_NE(readFile(dir + "/verify.json").find("\"plan\": {\"version\":1,"), std::string::npos);
+  EXPECT_EQ(runCommand(bin + "/glimcook bake --help > " + dir + "/help.txt"), 0);
+  EXPECT_NE(readFile(dir + "/help.txt").find("--interpolation-threshold T"), std::string::npos);
 }
 
 }  // namespace
@@ -448,7 +440,7 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
     EXPECT_FALSE(std::isnan(sweepMetric(r->rows[i], "probe_rmse")));
   }
   ASSERT_TRUE(writeSweepOutputs(so.outDir, r->rows, "rmse", "tiny").ok());
-  const std::string csv = slurp(so.outDir + "/sweep.csv");
+  const std::string csv = readFile(so.outDir + "/sweep.csv");
   size_t lines = 0;
   for (char c : csv) lines += c == '\n';
   EXPECT_EQ(lines, 1u + 5u) << csv;
@@ -475,7 +467,7 @@ TEST(Sweep, OneRowPerSettingErrorFallsWithCubeResolutionAndTheSvgParses) {
     EXPECT_LT(sweepMetric(exact->rows[1], "max"), 1e-3);
   }
   // A corrupted cache is refused by name when given as the reference.
-  std::string bytes = slurp(so.outDir + "/reference.bin");
+  std::string bytes = readFile(so.outDir + "/reference.bin");
   bytes[bytes.size() / 2] ^= 0x5a;
   std::ofstream(so.outDir + "/bad.bin", std::ios::binary) << bytes;
   so.referenceFile = so.outDir + "/bad.bin";

@@ -2,36 +2,25 @@
 // bake generates lightmap UVs for its static meshes at a modest density, glimcook verify
 // accepts the level, glim-view renders it, and the packed level's split vertices carry
 // uv1 that land inside each instance's atlas rectangle. Skips without ../shared.
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "runtime/format/layout.h"
 #include "runtime/format/reader.h"
 #include "runtime/math/unorm.h"
+#include "tests/support/run_tool.h"
+
+using glim::test::runCommand;
+using glim::test::readFile;
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace glim;
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(FlightHelmet, BakesWithGeneratedLightmapUvsVerifiesAndRenders) {
   const std::string asset = std::string(GLIM_SHARED_DIR) + "/assets/khronos/FlightHelmet/glTF/FlightHelmet.gltf";
@@ -45,13 +34,13 @@ TEST(FlightHelmet, BakesWithGeneratedLightmapUvsVerifiesAndRenders) {
   // 128 texels/m: the 0.6 m helmet's parts get 1,400 to 15,000 texels each.
   const std::string bake = bin + "/glimcook bake '" + asset + "' -o '" + level +
                            "' --quality draft --texels-per-meter 128 --target pc";
-  ASSERT_EQ(run(bake + " > '" + dir + "/bake.txt' 2>&1"), 0) << slurp(dir + "/bake.txt");
-  const std::string log = slurp(dir + "/bake.txt");
+  ASSERT_EQ(runCommand(bake + " > '" + dir + "/bake.txt' 2>&1"), 0) << readFile(dir + "/bake.txt");
+  const std::string log = readFile(dir + "/bake.txt");
   EXPECT_NE(log.find("unwrap: mesh 0 'Hose_low' (no TEXCOORD_1)"), std::string::npos) << log;
   EXPECT_NE(log.find("lightmap: on"), std::string::npos) << log;
-  ASSERT_EQ(run(bin + "/glimcook verify '" + level + "' > '" + dir + "/verify.txt' 2>&1"), 0) << slurp(dir + "/verify.txt");
-  ASSERT_EQ(run(bin + "/glim-view '" + level + "' -o '" + dir + "/helmet.png' --size 160x120 > '" + dir + "/view.txt' 2>&1"), 0)
-      << slurp(dir + "/view.txt");
+  ASSERT_EQ(runCommand(bin + "/glimcook verify '" + level + "' > '" + dir + "/verify.txt' 2>&1"), 0) << readFile(dir + "/verify.txt");
+  ASSERT_EQ(runCommand(bin + "/glim-view '" + level + "' -o '" + dir + "/helmet.png' --size 160x120 > '" + dir + "/view.txt' 2>&1"), 0)
+      << readFile(dir + "/view.txt");
   EXPECT_GT(fs::file_size(dir + "/helmet.png"), 1000u);
 
   auto loaded = format::loadLevelFile(level);

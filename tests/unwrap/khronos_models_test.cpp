@@ -4,35 +4,24 @@
 // lightmap is not black where the file brings no light (the default sky lights it),
 // glimcook verify accepts the level and glim-view renders it. FlightHelmet, the large one, has its
 // own test (flight_helmet_test.cpp). Skips without ../shared.
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "runtime/format/reader.h"
+#include "tests/support/run_tool.h"
+
+using glim::test::runCommand;
+using glim::test::readFile;
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace glim;
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class KhronosModel : public testing::TestWithParam<const char*> {};
 
@@ -44,15 +33,15 @@ TEST_P(KhronosModel, BakesWithLightmapsVerifiesAndRenders) {
   const std::string dir = testing::TempDir() + "/khronos_" + name;
   fs::create_directories(dir);
   const std::string level = dir + "/" + name + ".glim";
-  ASSERT_EQ(run(bin + "/glimcook bake '" + asset + "' -o '" + level + "' --quality draft --lightmap-budget 16384 > '" +
+  ASSERT_EQ(runCommand(bin + "/glimcook bake '" + asset + "' -o '" + level + "' --quality draft --lightmap-budget 16384 > '" +
                 dir + "/bake.txt' 2>&1"),
             0)
-      << slurp(dir + "/bake.txt");
-  const std::string log = slurp(dir + "/bake.txt");
+      << readFile(dir + "/bake.txt");
+  const std::string log = readFile(dir + "/bake.txt");
   EXPECT_NE(log.find("lightmap: on"), std::string::npos) << log;
-  ASSERT_EQ(run(bin + "/glimcook verify '" + level + "' > '" + dir + "/verify.txt' 2>&1"), 0) << slurp(dir + "/verify.txt");
-  ASSERT_EQ(run(bin + "/glim-view '" + level + "' -o '" + dir + "/view.png' --size 160x120 > '" + dir + "/view.txt' 2>&1"), 0)
-      << slurp(dir + "/view.txt");
+  ASSERT_EQ(runCommand(bin + "/glimcook verify '" + level + "' > '" + dir + "/verify.txt' 2>&1"), 0) << readFile(dir + "/verify.txt");
+  ASSERT_EQ(runCommand(bin + "/glim-view '" + level + "' -o '" + dir + "/view.png' --size 160x120 > '" + dir + "/view.txt' 2>&1"), 0)
+      << readFile(dir + "/view.txt");
   EXPECT_GT(fs::file_size(dir + "/view.png"), 500u);
 
   auto loaded = format::loadLevelFile(level);
