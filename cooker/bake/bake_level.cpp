@@ -10,6 +10,7 @@
 
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/embree_capture.h"
+#include "cooker/capture/gl_radiance_capture.h"
 #include "cooker/encode/encode_lightmap.h"
 #include "cooker/pack/target_profile.h"
 #include "cooker/probes/bake_probes.h"
@@ -327,7 +328,23 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
       };
     ro.passStarts = hooks.radiosityPassStarts;
     if (hooks.stageStarts) hooks.stageStarts("radiosity");
-    lighting = bakeLightmap(scene, atlas, texels, *capture, ro);
+    // --capture gl: the texels' cube maps are rendered; the rest of the radiosity's rays stay on Embree.
+    std::unique_ptr<GlRadianceCapture> glCapture;
+    if (st.capture == CaptureBackend::Gl) {
+      if (hooks.wrapCapture)
+        return makeError(name + ": --capture gl does not run in a distributed bake (--shards, --work-dir); use --capture embree");
+      auto gl = GlRadianceCapture::create(scene, *capture);
+      if (!gl) return makeError(name + ": --capture gl: " + gl.message());
+      glCapture = std::move(*gl);
+      report.sampler += ", GL raster (" + glCapture->deviceInfo() + ")";
+      if (plan.on(Effect::Metals))
+        report.notes.push_back("--capture gl: metallic surfaces send their diffuse part to the lightmap captures (no "
+                               "reflection in the rendered cube maps)");
+      timer.done("GL capture scene");
+    }
+    lighting = bakeLightmap(scene, atlas, texels, glCapture ? *glCapture : *capture, ro);
+    if (glCapture && !glCapture->failure().empty())
+      return makeError(name + ": --capture gl: " + glCapture->failure());
     for (const std::string& n : lighting.notes) report.notes.push_back(n);
     report.passes = lighting.passes;
     report.rays = lighting.rays;

@@ -8,5 +8,5 @@ target_compile_options(glim_capture PRIVATE -fno-math-errno -fvect-cost-model=dy
 
 # The GL raster backend (gl_capture.h): its own library, so that the Embree capture's users do not
 # link GL. Uses platform/'s headless contexts and runtime/gfx's programs, textures and targets.
-glim_add_library(glim_gl_capture gl_capture.cpp)
+glim_add_library(glim_gl_capture gl_capture.cpp gl_radiance_capture.cpp)
 target_link_libraries(glim_gl_capture PUBLIC glim_capture glim_glm PRIVATE glim_gfx glim_platform)

@@ -38,11 +38,6 @@
 
 namespace glim::cook {
 
-void GlRadianceScene::emissiveFromScene(const Scene& scene) {
-  materialEmissive.clear();
-  for (const Material& m : scene.materials) materialEmissive.push_back(m.emissive);
-}
-
 namespace {
 
 constexpr const char* kRenderVs = R"(#version 330 core

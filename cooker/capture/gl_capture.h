@@ -24,45 +24,15 @@
 #include <glm/glm.hpp>
 
 #include "cooker/capture/radiance_capture.h"
+#include "cooker/capture/surface_radiance.h"
 #include "cooker/import/scene.h"
 #include "platform/result.h"
 
 namespace glim::cook {
 
-// Outgoing radiance of one lightmap page: linear RGB, row-major, width×height, row 0 at v = 0.
-struct GlRadiancePage {
-  int width = 0, height = 0;
-  std::vector<float> rgb;
-};
-
-// What every surface (and the sky) sends towards a capture point, as data for the GPU.
-struct GlRadianceScene {
-  // Sky on a miss: uniform `sky`, or where skyWidth > 0 an equirectangular image in the
-  // convention of cooker/radiosity/sky.h (u = 0.5 + atan2(d.x, −d.z)/2π, v = acos(d.y)/π,
-  // nearest texel, row 0 at the zenith) times skyScale.
-  glm::vec3 sky{0.0f};
-  int skyWidth = 0, skyHeight = 0;
-  std::vector<float> skyRgb;
-  float skyScale = 1.0f;
-  // The previous pass's outgoing radiance per lightmap texel (nearest texel: no filtering
-  // across chart gutters). Pages are stacked into one texture on upload.
-  std::vector<GlRadiancePage> pages;
-  // Per Scene::instances index (missing entries: no page, radiance 0): which page the
-  // instance's TEXCOORD_1 addresses, its atlas rectangle (page uv = uv1 · scale + offset), and a
-  // uniform radiance added to everything it sends (probe-lit instances: their constant
-  // outgoing radiance).
-  struct Instance {
-    int page = -1;
-    glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
-    glm::vec3 radiance{0.0f};
-  };
-  std::vector<Instance> instances;
-  // Emitted radiance per Scene::materials index (missing: 0), added to the page's value.
-  std::vector<glm::vec3> materialEmissive;
-
-  // materialEmissive from the scene's materials (Material::emissive).
-  void emissiveFromScene(const Scene& scene);
-};
+// What surfaces and the sky send: the radiosity's per-pass data (surface_radiance.h).
+using GlRadiancePage = SurfaceRadiancePage;
+using GlRadianceScene = SurfaceRadiance;
 
 struct GlCaptureSetup {
   bool includeDynamic = false;  // as EmbreeSceneOptions: dynamic objects are invisible to the bake

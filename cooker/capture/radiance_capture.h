@@ -2,9 +2,10 @@
 // each as L1 SH RGB, by capturing an N×N-per-face cube map around it. What a ray
 // sees is the caller's business (a RadianceFn: sky on a miss, the current pass's
 // outgoing radiance on a hit), so one backend serves every radiosity pass and the
-// probes. Backends: rays through Embree (embree_capture.h). The GL raster backend (gl_capture.h),
-// rendering cube maps on the GPU, reads the pass's radiance as textures (GlRadianceScene), not a
-// RadianceFn, so it is not behind this interface yet (docs/bake.md "GL raster capture").
+// probes. Backends: rays through Embree (embree_capture.h), and cube maps rendered with GL
+// (gl_radiance_capture.h), which cannot call a RadianceFn from its shaders: it renders what the
+// caller last gave setSurfaceRadiance (surface_radiance.h) and ignores the function
+// (docs/bake.md "GL raster capture").
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include "platform/result.h"
 #include "runtime/math/sh.h"
 
 namespace glim::cook {
@@ -116,9 +118,19 @@ struct TraceRay {
   int skipInstance = -1;
 };
 
+struct SurfaceRadiance;  // surface_radiance.h
+
 class RadianceCapture {
  public:
   virtual ~RadianceCapture() = default;
+  // True for a backend that renders the scene: its capture() shows what the last
+  // setSurfaceRadiance gave, not what `radiance` would return; the caller must hand it the same
+  // light as data before every capture whose radiance function changes.
+  virtual bool rendersSurfaces() const { return false; }
+  virtual Status setSurfaceRadiance(const SurfaceRadiance& data) const {
+    (void)data;
+    return {};
+  }
   virtual CaptureResult capture(const std::vector<CapturePoint>& points, const RadianceFn& radiance,
                                 const CaptureOptions& options) const = 0;
   // One byte per ray: 1 = blocked. Shape lights never block (they are emitters, not geometry).

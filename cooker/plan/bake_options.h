@@ -44,6 +44,11 @@ const char* unwrapModeName(UnwrapMode m);
 // auto = the plan decides from the scene; on/off = forced by the user.
 enum class EffectMode : uint8_t { Auto, On, Off };
 
+// Who captures the lightmap texels (docs/bake.md "GL raster capture"): rays through Embree, or cube
+// maps rendered with GL on a headless context (the cube sampler's texel centres; shadow rays, the
+// back-face test, the metals' environments and the probes stay on Embree).
+enum class CaptureBackend : uint8_t { Embree, Gl };
+
 struct BakeOptions {
   pack::PackOptions pack;     // pack.target: the (first) target
   std::vector<format::Target> targets;  // --target ios,mac,pc: every target to pack (empty = pack.target)
@@ -51,6 +56,7 @@ struct BakeOptions {
   int cubeResolution = 0;      // 0 = from quality
   // Lightmap capture (docs/bake.md "Capture"); unset / negative = from quality.
   std::optional<CaptureSampler> sampler;
+  CaptureBackend capture = CaptureBackend::Embree;  // --capture embree|gl
   int hemisphereSamples = 0;          // --samples: hemisphere rays per texel; 0 = 3·cube²
   int interpolationPasses = -1;       // --interpolation K: capture every 2^K-th texel first
   float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel

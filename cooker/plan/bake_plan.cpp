@@ -120,7 +120,10 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   BakeSettings s;
   s.quality = o.quality;
   s.cubeResolution = o.cubeResolution > 0 ? o.cubeResolution : p.cubeResolution;
-  s.sampler = o.sampler.value_or(p.sampler);
+  s.capture = o.capture;
+  // The GL capture renders cube texels at their centres: the cube sampler, never jittered
+  // (checkBakeOptions refuses the hemisphere's options with it).
+  s.sampler = o.capture == CaptureBackend::Gl ? CaptureSampler::Cube : o.sampler.value_or(p.sampler);
   s.hemisphereSamples = o.hemisphereSamples;
   if (s.sampler == CaptureSampler::Hemisphere) {
     const int rows = s.hemisphereSamples > 0 ? std::max(1, int(std::lround(std::sqrt(s.hemisphereSamples / 3.0))))
@@ -139,7 +142,7 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   s.autoEpsilon = o.autoEpsilon > 0.0 ? o.autoEpsilon : p.autoEpsilon;
   s.bounceExtrapolation = o.bounceExtrapolation.value_or(p.bounceExtrapolation);
   s.laterPassRays = o.laterPassRays > 0.0 ? o.laterPassRays : p.laterPassRays;
-  s.jitter = p.jitter;
+  s.jitter = p.jitter && o.capture != CaptureBackend::Gl;
   // The density: given, else what prepareLightmaps chose (lightmap_policy.h), else the scene's,
   // else 4 texels/m for a scene that never went through prepareLightmaps.
   if (o.texelsPerMeter > 0.0f) {
@@ -521,6 +524,7 @@ std::string BakePlan::json(int indent) const {
   // Only when on, so that a plan without them is the same bytes as before they existed.
   if (s.bounceExtrapolation) kv.insert(kv.begin() + 10, {"bounceExtrapolation", "true"});
   if (s.laterPassRays < 1.0) kv.insert(kv.begin() + 10 + (s.bounceExtrapolation ? 1 : 0), {"laterPassRays", num(s.laterPassRays)});
+  if (s.capture == CaptureBackend::Gl) kv.insert(kv.begin() + 3, {"capture", jsonString("gl")});
   if (s.unwrap != UnwrapMode::Auto) kv.emplace_back("unwrap", jsonString(unwrapModeName(s.unwrap)));
   if (s.lightmapMinTexels != 16.0) kv.emplace_back("lightmapMinTexels", num(s.lightmapMinTexels));
   if (s.lightmapMinWidth != 1.0) kv.emplace_back("lightmapMinWidth", num(s.lightmapMinWidth));

@@ -35,6 +35,7 @@ struct BakeSettings {
   BakeQuality quality = BakeQuality::Default;
   int cubeResolution = 32;
   CaptureSampler sampler = CaptureSampler::Hemisphere;
+  CaptureBackend capture = CaptureBackend::Embree;  // gl: the cube sampler without jitter
   int hemisphereSamples = 0;   // 0 = 3·cubeResolution²
   int raysPerPoint = 0;        // what one lightmap capture traces at most (hemisphere: 3R²; cube: 3N²)
   int interpolationPasses = 0;

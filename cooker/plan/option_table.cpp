@@ -120,6 +120,19 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) -> std::string { return o.sampler ? samplerName(*o.sampler) : ""; },
                [](const S& s) -> std::string { return samplerName(s.sampler); }});
+  t.push_back({"capture", OptionType::Choice, "embree|gl", 0, 0, false, "embree|gl",
+               "Who captures the lightmap texels: rays through Embree on the CPU, or cube maps rendered with "
+               "GL 3.3 on a headless context (a GPU where there is one, else Mesa's llvmpipe), the cube "
+               "sampler at texel centres; shadow rays, metals' environments and probes stay on Embree "
+               "(docs/bake.md \"GL raster capture\").",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "embree") o.capture = CaptureBackend::Embree;
+                 else if (v == "gl") o.capture = CaptureBackend::Gl;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.capture == CaptureBackend::Gl ? "gl" : ""; },
+               [](const S& s) -> std::string { return s.capture == CaptureBackend::Gl ? "gl" : "embree"; }});
   t.push_back({"samples", OptionType::Int, "N", 1, 1 << 20, false, "",
                "Hemisphere rays per lightmap texel, rounded to 3R^2; unset: 3 x cube-res^2.",
                [](O& o, const std::string& v, const BakeOptionSpec& sp) { return checkInt(sp, v, o.hemisphereSamples); },
@@ -492,6 +505,12 @@ Status validateBakeOptions(const BakeOptions& options) {
     return makeError("--texels-per-meter and --lightmap-budget both decide the lightmap density: give one of them");
   if (options.adaptiveRays && options.sampler && *options.sampler != CaptureSampler::Hemisphere)
     return makeError("--adaptive-rays needs the hemisphere sampler (--sampler hemisphere)");
+  if (options.capture == CaptureBackend::Gl) {
+    if (options.sampler && *options.sampler == CaptureSampler::Hemisphere)
+      return makeError("--capture gl renders cube texels: --sampler hemisphere needs --capture embree");
+    if (options.hemisphereSamples > 0) return makeError("--capture gl renders cube texels: --samples needs --capture embree");
+    if (options.adaptiveRays) return makeError("--capture gl renders every cube texel: --adaptive-rays needs --capture embree");
+  }
   return {};
 }
 

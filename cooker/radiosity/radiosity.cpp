@@ -8,6 +8,7 @@
 #include <deque>
 #include <limits>
 
+#include "cooker/capture/surface_radiance.h"
 #include "cooker/parallel/parallel_for.h"
 #include "cooker/radiosity/bounce_convergence.h"
 #include "cooker/radiosity/direct_light.h"
@@ -532,6 +533,88 @@ class HitShader {
 
 }  // namespace
 
+namespace {
+
+// The sky as SurfaceRadiance carries it: uniform, the scene's own equirect image, or a gradient
+// sampled into one at the texel centres of the same convention (256 × 128, read nearest).
+void skyAsData(const Sky& sky, SurfaceRadiance& out) {
+  switch (sky.type) {
+    case SkyType::None: out.sky = glm::vec3(0.0f); return;
+    case SkyType::Constant: out.sky = sky.radiance; return;
+    case SkyType::Image:
+      out.skyWidth = sky.imageWidth;
+      out.skyHeight = sky.imageHeight;
+      out.skyRgb = sky.imageRgb;
+      out.skyScale = sky.scale;
+      return;
+    case SkyType::Gradient: break;
+  }
+  constexpr int w = 256, h = 128;
+  const float pi = 3.14159265358979f;
+  out.skyWidth = w;
+  out.skyHeight = h;
+  out.skyScale = 1.0f;
+  out.skyRgb.resize(size_t(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float theta = (float(y) + 0.5f) / float(h) * pi, phi = ((float(x) + 0.5f) / float(w) - 0.5f) * 2.0f * pi;
+      const glm::vec3 d(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+      const glm::vec3 L = skyRadiance(sky, d);
+      for (int c = 0; c < 3; ++c) out.skyRgb[(size_t(y) * w + size_t(x)) * 3 + size_t(c)] = L[c];
+    }
+}
+
+// What HitShader returns at a hit, as data for a backend that renders the scene
+// (RadianceCapture::rendersSurfaces): the field's dilated pages read bilinearly, vertex-lit meshes'
+// per-vertex radiance, and with `emitters` the sky and the shape lights. A metal sends its field
+// value (its diffuse part): the rendering has no per-direction reflection (docs/bake.md "GL raster
+// capture"). `black`: every surface sends nothing (a sky-only pass).
+SurfaceRadiance surfaceRadianceOf(const Scene& scene, const AtlasLayout& atlas, const BakePoints& pts,
+                                  const RadianceField& field, bool emitters, bool black) {
+  SurfaceRadiance d;
+  if (emitters) {
+    skyAsData(scene.sky, d);
+    for (const ShapeLight& l : scene.shapeLights) d.shapeLightRadiance.push_back(l.radiance);
+  } else {
+    d.shapeLightRadiance.assign(scene.shapeLights.size(), glm::vec3(0.0f));
+  }
+  if (black) return d;
+  d.bilinear = true;
+  for (const auto& page : field.pages) {
+    SurfaceRadiancePage p;
+    p.width = p.height = field.pageSize;
+    p.rgb.resize(page.size() * 3);
+    for (size_t i = 0; i < page.size(); ++i)
+      for (int c = 0; c < 3; ++c) p.rgb[i * 3 + size_t(c)] = page[i][c];
+    d.pages.push_back(std::move(p));
+  }
+  d.instances.resize(scene.instances.size());
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& inst = scene.instances[i];
+    SurfaceRadiance::Instance& di = d.instances[i];
+    const int entry = i < atlas.entryOfInstance.size() ? atlas.entryOfInstance[i] : -1;
+    if (entry >= 0) {
+      const AtlasEntry& e = atlas.entries[size_t(entry)];
+      di.page = e.page;
+      di.uvScale = e.scale;
+      di.uvOffset = e.offset;
+      continue;
+    }
+    if (inst.mesh < 0 || i >= pts.vertexBase.size() || pts.vertexBase[i].empty()) continue;
+    const auto& prims = scene.meshes[size_t(inst.mesh)].primitives;
+    di.vertexRadiance.resize(prims.size());
+    for (size_t pr = 0; pr < prims.size() && pr < pts.vertexBase[i].size(); ++pr) {
+      const long base = pts.vertexBase[i][pr];
+      if (base < 0) continue;
+      di.vertexRadiance[pr].assign(field.perPoint.begin() + base,
+                                   field.perPoint.begin() + base + long(prims[pr].positions.size()));
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
 struct FinalLighting {
   BakePoints points;
   RadianceField field;
@@ -712,6 +795,9 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
                                     ? RadianceField{}
                                     : makeField(pts, lo, atlas.pageCount, atlas.pageSize, options.dilationPasses, options.threads);
     HitShader shader(scene, atlas, pts, field, seesEmitters, pass >= 2 ? metals.get() : nullptr);
+    // A backend that renders reads the same light as data (its failure is its own to report).
+    if (capture.rendersSurfaces())
+      (void)capture.setSurfaceRadiance(surfaceRadianceOf(scene, atlas, pts, field, seesEmitters, passOptions.occlusionOnly));
     AdaptiveResult r;
     if (pass == 1 && !emissive) {
       // Only the point/spot lights' analytic term: nothing to capture.

@@ -72,7 +72,7 @@ TEST(GlCapture, WhiteFurnaceLightmapPage) {
   page.width = page.height = 8;
   page.rgb.assign(size_t(8 * 8 * 3), 0.75f);
   field.pages.push_back(page);
-  field.instances.push_back({0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)});
+  field.instances.push_back({0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f), {}});
   ASSERT_TRUE(gl.setRadiance(field).ok());
   CaptureOptions o;
   o.cubeResolution = 16;
@@ -254,9 +254,9 @@ TEST(GlCapture, SameBytesTwice) {
   page.width = page.height = 16;
   for (int k = 0; k < 16 * 16 * 3; ++k) page.rgb.push_back(float(k % 7) * 0.1f);
   field.pages.push_back(page);
-  field.instances = {{0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)},
-                     {-1, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f)},
-                     {0, glm::vec2(0.5f), glm::vec2(0.25f), glm::vec3(0.05f)}};
+  field.instances = {{0, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f), {}},
+                     {-1, glm::vec2(1.0f), glm::vec2(0.0f), glm::vec3(0.0f), {}},
+                     {0, glm::vec2(0.5f), glm::vec2(0.25f), glm::vec3(0.05f), {}}};
   std::vector<CapturePoint> pts;
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(-6.0f, 6.0f);

@@ -2,6 +2,8 @@
 // faces invalidated), the passes, and the accumulated irradiance per page.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -20,8 +22,12 @@ struct BakedLightmap {
   std::vector<std::vector<glm::vec3>> irradiance;
 };
 
+// Makes the backend that captures the lightmap texels from the Embree capture (which keeps the
+// back-face test and the shadow rays); empty = Embree itself.
+using CaptureBackendFactory = std::function<std::unique_ptr<cook::RadianceCapture>(const cook::RadianceCapture& rays)>;
+
 inline BakedLightmap bakeLightmapOf(const cook::Scene& s, float texelsPerMeter, const cook::RadiosityOptions& ro,
-                                    const cook::EmbreeSceneOptions& eo = {}) {
+                                    const cook::EmbreeSceneOptions& eo = {}, const CaptureBackendFactory& backend = {}) {
   BakedLightmap b;
   cook::AtlasOptions ao;
   ao.texelsPerMeter = texelsPerMeter;
@@ -34,7 +40,9 @@ inline BakedLightmap bakeLightmapOf(const cook::Scene& s, float texelsPerMeter, 
   EXPECT_TRUE(capture.ok()) << capture.message();
   if (!capture.ok()) return b;
   cook::invalidateBackFacingTexels(b.texels, **capture, {});
-  b.lighting = cook::bakeLightmap(s, b.atlas, b.texels, **capture, ro);
+  std::unique_ptr<cook::RadianceCapture> other = backend ? backend(**capture) : nullptr;
+  if (backend && !other) return b;
+  b.lighting = cook::bakeLightmap(s, b.atlas, b.texels, other ? *other : **capture, ro);
   b.irradiance = cook::accumulatedIrradiance(b.lighting, b.texels);
   return b;
 }

@@ -1,0 +1,267 @@
+// The radiosity with its lightmap texels captured by the GL raster backend (`--capture gl`,
+// cooker/capture/gl_radiance_capture.h): analytic answers, agreement with the Embree capture of
+// the same cube texels, determinism, and the option's checks in the plan and in glimcook.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cooker/capture/gl_radiance_capture.h"
+#include "cooker/plan/bake_plan.h"
+#include "cooker/plan/option_table.h"
+#include "cooker/radiosity/radiosity.h"
+#include "runtime/math/color.h"
+#include "tests/support/lightmap_bake.h"
+#include "tests/support/run_tool.h"
+#include "tests/support/scene_builders.h"
+
+namespace {
+
+using namespace glim::cook;
+using glim::test::addBox;
+using glim::test::addGround;
+using glim::test::addMaterial;
+using Baked = glim::test::BakedLightmap;
+constexpr double kPi = 3.14159265358979323846;
+
+// Where no GL 3.3 context can be made (no EGL/OSMesa provider), the GL tests skip.
+bool glAvailable() {
+  static const bool ok = [] {
+    Scene s;
+    addGround(s, 1.0f, addMaterial(s, glm::vec3(0.5f)));
+    return GlCapture::create(s).ok();
+  }();
+  return ok;
+}
+#define REQUIRE_GL() \
+  if (!glAvailable()) GTEST_SKIP() << "no GL 3.3 context can be made here"
+
+glim::test::CaptureBackendFactory glBackend(const Scene& s) {
+  return [&s](const RadianceCapture& rays) -> std::unique_ptr<RadianceCapture> {
+    auto gl = GlRadianceCapture::create(s, rays);
+    EXPECT_TRUE(gl.ok()) << gl.message();
+    if (!gl) return nullptr;
+    return std::move(*gl);
+  };
+}
+
+Baked bakeGl(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro) {
+  return glim::test::bakeLightmapOf(s, texelsPerMeter, ro, {}, glBackend(s));
+}
+Baked bakeEmbree(const Scene& s, float texelsPerMeter, const RadiosityOptions& ro) {
+  return glim::test::bakeLightmapOf(s, texelsPerMeter, ro);
+}
+
+// Irradiance luma of two bakes of the same texels: RMS and mean of (a − b) / b over the valid
+// texels whose reference is above `floor` of the mean.
+struct Agreement {
+  double rms = 0.0, mean = 0.0, max = 0.0;
+  size_t texels = 0;
+};
+Agreement compare(const Baked& a, const Baked& b, double floor = 0.05) {
+  double meanRef = 0.0;
+  size_t n = 0;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i)
+      if (b.texels.pages[pg].texels[i].valid()) {
+        meanRef += glim::math::luma(b.irradiance[pg][i]);
+        ++n;
+      }
+  meanRef /= double(std::max<size_t>(n, 1));
+  Agreement g;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+      if (!b.texels.pages[pg].texels[i].valid()) continue;
+      const double ref = glim::math::luma(b.irradiance[pg][i]);
+      if (ref < floor * meanRef) continue;
+      const double d = (glim::math::luma(a.irradiance[pg][i]) - ref) / ref;
+      g.rms += d * d;
+      g.mean += d;
+      g.max = std::max(g.max, std::abs(d));
+      ++g.texels;
+    }
+  if (g.texels > 0) {
+    g.rms = std::sqrt(g.rms / double(g.texels));
+    g.mean /= double(g.texels);
+  }
+  return g;
+}
+
+RadiosityOptions cubeOptions(int res) {
+  RadiosityOptions ro;
+  ro.cubeResolution = res;
+  ro.sampler = CaptureSampler::Cube;
+  ro.jitter = false;
+  return ro;
+}
+
+TEST(GlRadiosity, WhiteFurnaceWithinOnePercentAtEveryTexel) {
+  REQUIRE_GL();
+  // Inside a closed box whose faces all emit Le and reflect a: incoming radiance Le/(1−a), every
+  // pass rendered from the previous pass's pages.
+  Scene s;
+  const float Le = 0.7f, a = 0.8f;
+  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(a), glm::vec3(Le)));
+  RadiosityOptions ro = cubeOptions(16);
+  Baked b = bakeGl(s, 4.0f, ro);
+  ASSERT_GT(b.lighting.passes.size(), 3u);
+  const double want = kPi * Le / (1.0 - a);
+  size_t checked = 0;
+  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+      if (!b.texels.pages[pg].texels[i].valid()) continue;
+      ASSERT_NEAR(b.irradiance[pg][i].g, want, 0.01 * want) << "texel " << i;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300u);
+}
+
+TEST(GlRadiosity, UniformSkyOverAnOpenPlaneWithinHalfAPercent) {
+  REQUIRE_GL();
+  Scene s;
+  addGround(s, 200.0f, addMaterial(s, glm::vec3(0.5f)));
+  s.sky.type = SkyType::Constant;
+  s.sky.radiance = glm::vec3(1.3f);
+  Baked b = bakeGl(s, 0.05f, cubeOptions(32));
+  const double want = kPi * 1.3;
+  size_t n = 0;
+  for (size_t i = 0; i < b.irradiance[0].size(); ++i) {
+    if (!b.texels.pages[0].texels[i].valid()) continue;
+    EXPECT_NEAR(b.irradiance[0][i].r, want, 0.005 * want);
+    ++n;
+  }
+  EXPECT_GT(n, 300u);
+}
+
+// A lit yard: ground, an outward box standing on it (its faces lightmapped), a sky, bounces.
+Scene yard(SkyType sky) {
+  Scene s;
+  addGround(s, 4.0f, addMaterial(s, glm::vec3(0.6f)));
+  addBox(s, glm::vec3(-1.0f, 0.0f, -1.0f), glm::vec3(1.0f, 1.5f, 1.0f), /*inward=*/false,
+         addMaterial(s, glm::vec3(0.8f, 0.5f, 0.3f)));
+  s.sky.type = sky;
+  s.sky.radiance = glm::vec3(1.0f);
+  s.sky.zenith = glm::vec3(0.4f, 0.6f, 1.2f);
+  s.sky.horizon = glm::vec3(1.0f, 0.9f, 0.7f);
+  s.sky.ground = glm::vec3(0.1f);
+  return s;
+}
+
+TEST(GlRadiosity, SkyAndBouncesAgreeWithTheEmbreeCaptureOfTheSameCubeTexels) {
+  REQUIRE_GL();
+  for (SkyType sky : {SkyType::Constant, SkyType::Gradient}) {
+    const Scene s = yard(sky);
+    RadiosityOptions ro = cubeOptions(16);
+    ro.bounces = 2;
+    const Baked gl = bakeGl(s, 8.0f, ro);
+    const Baked em = bakeEmbree(s, 8.0f, ro);
+    ASSERT_EQ(gl.lighting.passes.size(), 3u);
+    const Agreement g = compare(gl, em);
+    std::printf("sky %d: %zu texels, GL against Embree: rms %.4f, mean %+.4f, max %.4f; pass 2 energy %.4g / %.4g\n",
+                int(sky), g.texels, g.rms, g.mean, g.max, gl.lighting.passes[1].energy, em.lighting.passes[1].energy);
+    // The same directions, so what differs is the rasteriser's coverage of a texel against the
+    // ray through its centre (edges of the box against the sky), the linear depth's precision at
+    // contact, and the sky gradient read from a 256 × 128 image.
+    EXPECT_GT(g.texels, 1500u);
+    EXPECT_LT(g.rms, 0.005) << "sky " << int(sky) << ", mean " << g.mean << ", max " << g.max;
+    EXPECT_LT(std::abs(g.mean), 0.002) << "sky " << int(sky);
+    // The bounce passes are there: pass 2 adds light the sky pass does not have.
+    EXPECT_GT(gl.lighting.passes[1].energy, 0.01 * gl.lighting.passes[0].energy);
+    EXPECT_NEAR(gl.lighting.passes[1].energy, em.lighting.passes[1].energy, 0.005 * em.lighting.passes[1].energy);
+  }
+}
+
+TEST(GlRadiosity, InterpolatedBakeStaysNearTheEmbreeOne) {
+  REQUIRE_GL();
+  const Scene s = yard(SkyType::Constant);
+  RadiosityOptions ro = cubeOptions(16);
+  ro.bounces = 1;
+  ro.interpolationPasses = 2;
+  ro.interpolationThreshold = 0.05f;
+  const Baked gl = bakeGl(s, 8.0f, ro);
+  const Baked em = bakeEmbree(s, 8.0f, ro);
+  ASSERT_FALSE(gl.lighting.passes.empty());
+  EXPECT_GT(gl.lighting.passes[0].interpolated, 0u);
+  const Agreement g = compare(gl, em);
+  std::printf("interpolated: %zu texels, rms %.4f, mean %+.4f, max %.4f\n", g.texels, g.rms, g.mean, g.max);
+  EXPECT_LT(g.rms, 0.005) << "mean " << g.mean << ", max " << g.max;
+}
+
+TEST(GlRadiosity, TheSameBytesTwice) {
+  REQUIRE_GL();
+  const Scene s = yard(SkyType::Gradient);
+  RadiosityOptions ro = cubeOptions(8);
+  ro.bounces = 1;
+  const Baked a = bakeGl(s, 6.0f, ro);
+  const Baked b = bakeGl(s, 6.0f, ro);
+  ASSERT_EQ(a.lighting.sh.size(), b.lighting.sh.size());
+  for (size_t pg = 0; pg < a.lighting.sh.size(); ++pg) {
+    ASSERT_EQ(a.lighting.sh[pg].size(), b.lighting.sh[pg].size());
+    EXPECT_EQ(0, std::memcmp(a.lighting.sh[pg].data(), b.lighting.sh[pg].data(),
+                             a.lighting.sh[pg].size() * sizeof(a.lighting.sh[pg][0])))
+        << "page " << pg;
+  }
+}
+
+TEST(GlRadiosity, ThePlanTakesTheCubeSamplerAndRefusesTheHemispheresOptions) {
+  BakeOptions o;
+  const BakeOptionSpec* spec = findBakeOption("capture");
+  ASSERT_NE(spec, nullptr);
+  ASSERT_TRUE(applyBakeOption(o, *spec, "gl").ok());
+  EXPECT_EQ(o.capture, CaptureBackend::Gl);
+  for (BakeQuality q : {BakeQuality::Draft, BakeQuality::Default, BakeQuality::High}) {
+    o.quality = q;
+    const BakeSettings st = resolveSettings(o, nullptr);
+    EXPECT_EQ(st.sampler, CaptureSampler::Cube);
+    EXPECT_FALSE(st.jitter);
+    EXPECT_EQ(st.capture, CaptureBackend::Gl);
+  }
+  BakeOptions v;
+  const glim::Status bad = applyBakeOption(v, *spec, "vulkan");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("embree or gl"), std::string::npos) << bad.message();
+  BakeOptions h = o;
+  h.sampler = CaptureSampler::Hemisphere;
+  EXPECT_FALSE(validateBakeOptions(h).ok());
+  BakeOptions r = o;
+  r.hemisphereSamples = 300;
+  EXPECT_FALSE(validateBakeOptions(r).ok());
+  EXPECT_TRUE(validateBakeOptions(o).ok());
+}
+
+// glimcook on a generated level: the plan says gl, a bad combination fails naming the options and
+// writes nothing, the baked level verifies and is the same bytes twice.
+TEST(GlRadiosity, GlimcookBakesWithTheGlCapture) {
+  REQUIRE_GL();
+  using glim::test::readFile;
+  using glim::test::runCommand;
+  const std::string bin = GLIM_BIN_DIR;
+  const std::string dir = ::testing::TempDir() + "glim_gl_capture_cli";
+  ASSERT_EQ(0, runCommand("rm -rf " + dir + " && mkdir -p " + dir));
+  ASSERT_EQ(0, runCommand(bin + "/glim-make-sample courtyard -o " + dir + " > /dev/null"));
+  const std::string level = dir + "/courtyard.gltf";
+  const std::string common = " --quality draft --lightmap-budget 4096 --threads 2";
+  ASSERT_EQ(0, runCommand(bin + "/glimcook plan " + level + common + " --capture gl --json > " + dir + "/plan.json"));
+  const std::string plan = readFile(dir + "/plan.json");
+  EXPECT_NE(plan.find("\"capture\": \"gl\""), std::string::npos) << plan;
+  EXPECT_NE(plan.find("\"sampler\": \"cube\""), std::string::npos);
+
+  EXPECT_NE(0, runCommand(bin + "/glimcook bake " + level + common + " --capture gl --sampler hemisphere -o " + dir +
+                          "/bad.glim 2> " + dir + "/bad.txt"));
+  EXPECT_NE(readFile(dir + "/bad.txt").find("--capture gl"), std::string::npos) << readFile(dir + "/bad.txt");
+  EXPECT_TRUE(readFile(dir + "/bad.glim").empty());
+
+  for (const char* out : {"a.glim", "b.glim"})
+    ASSERT_EQ(0, runCommand(bin + "/glimcook bake " + level + common + " --capture gl -o " + dir + "/" + out + " > " +
+                            dir + "/" + out + ".log 2>&1"))
+        << readFile(dir + "/" + out + ".log");
+  EXPECT_NE(readFile(dir + "/a.glim.log").find("GL raster"), std::string::npos);
+  ASSERT_EQ(0, runCommand(bin + "/glimcook verify " + dir + "/a.glim > /dev/null"));
+  const std::string a = readFile(dir + "/a.glim"), b = readFile(dir + "/b.glim");
+  EXPECT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "two --capture gl bakes differ";
+}
+
+}  // namespace
