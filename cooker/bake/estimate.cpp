@@ -8,6 +8,7 @@
 
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/embree_capture.h"
+#include "cooker/capture/gl_radiance_capture.h"
 #include "cooker/pack/target_profile.h"
 #include "cooker/probes/probe_grid.h"
 #include "cooker/radiosity/bounce_convergence.h"
@@ -95,9 +96,22 @@ Result<BakeEstimate> estimateBake(const Scene& scene, const BakePlan& plan, form
     RadianceFn sky = [](const SurfaceHit& h, const glm::vec3&) {
       return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(1.0f) : glm::vec3(0.0f);
     };
+    // --capture gl: the sample is rendered, so the rate measured is the GL capture's (its cost
+    // does not depend on what the rays would hit: no closest-hit factor).
+    std::unique_ptr<GlRadianceCapture> gl;
+    if (st.capture == CaptureBackend::Gl) {
+      auto g = GlRadianceCapture::create(scene, **capture);
+      if (!g) return makeError(name + ": --capture gl: " + g.message());
+      gl = std::move(*g);
+      SurfaceRadiance unitSky;
+      unitSky.sky = glm::vec3(1.0f);
+      unitSky.shapeLightRadiance.assign(scene.shapeLights.size(), glm::vec3(0.0f));
+      (void)gl->setSurfaceRadiance(unitSky);
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    CaptureResult r = (*capture)->capture(sample, sky, co);
+    CaptureResult r = gl ? gl->capture(sample, sky, co) : (*capture)->capture(sample, sky, co);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (gl && !gl->failure().empty()) return makeError(name + ": --capture gl: " + gl->failure());
     double open = 0.0;
     for (size_t k = 0; k < sample.size(); ++k)
       open += std::clamp(double(math::shIrradiance(r.sh[k], sample[k].normal).g) / 3.14159265358979, 0.0, 1.0);
@@ -106,7 +120,7 @@ Result<BakeEstimate> estimateBake(const Scene& scene, const BakePlan& plan, form
     if (raysPerSecond <= 0.0 && s > 0.0) {
       // Occlusion rays run faster than the closest-hit rays of the bounces; the measured
       // closest-hit cost is about 1.4x (docs/performance.md), so the estimate uses that.
-      raysPerSecond = double(r.stats.rays) / s / 1.4;
+      raysPerSecond = double(r.stats.rays) / s / (gl ? 1.0 : 1.4);
       e.measured = true;
     }
   }

@@ -15,7 +15,7 @@ glim_label_test(bench_gl_capture_runs bench gl)
 
 # Sky occlusion of lightmapper.h's gazebo: time and error per sampler (docs/performance.md).
 glim_add_executable(bench_gazebo bench_gazebo.cpp)
-target_link_libraries(bench_gazebo PRIVATE glim_radiosity glim_texels glim_atlas glim_capture glim_import)
+target_link_libraries(bench_gazebo PRIVATE glim_radiosity glim_texels glim_atlas glim_capture glim_gl_capture glim_import)
 target_compile_definitions(bench_gazebo PRIVATE GLIM_SHARED_DIR="${GLIM_SHARED_DIR}")
 
 # Convergence of the bounces in a closed white room: plain series against tail + fewer later rays.

@@ -5,7 +5,7 @@
 // irradiance along the texel normal from the stored L1 SH (what the runtime shows).
 //
 // build/bin/bench_gazebo [--runs N] [--runs-large N (res >= 32)] [--threads T] [--texels-per-meter X] [--res 8,16,32]
-//                        [--strategies cube,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,
+//                        [--strategies cube,gl,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,
 //                                      hemi+interp+onesided+linear,...]
 //                        [--interpolation K] [--threshold T] [--ref-rows R] [--ref-stride S]
 //                        [--ref-sampler hemisphere|cube] [--ref-cache FILE]
@@ -32,6 +32,7 @@
 
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/embree_capture.h"
+#include "cooker/capture/gl_radiance_capture.h"
 #include "cooker/import/import.h"
 #include "cooker/radiosity/radiosity.h"
 #include "cooker/texels/texels.h"
@@ -47,6 +48,7 @@ struct Strategy {
   std::string name;
   CaptureSampler sampler = CaptureSampler::Cube;
   bool jitter = false;
+  bool gl = false;        // gl: the cube texels rendered by the GL raster capture
   bool interpolate = false;
   bool adaptive = false;  // +adapt: adaptive ray count (first batch of 1/4, stop where unanimous)
   bool oneSided = false;  // +onesided: one-sided interpolation at chart edges and holes
@@ -81,7 +83,7 @@ double visibility(const glim::math::Sh1Rgb& sh, const glm::vec3& normal) {
 int usage(const char* why) {
   std::fprintf(stderr,
                "bench_gazebo: %s\nusage: bench_gazebo [--runs N] [--runs-large N] [--threads T] [--texels-per-meter X] [--res 8,16,32]\n"
-               "         [--strategies cube,jitter,hemi,cube+interp,hemi+interp] [--interpolation K] [--threshold T]\n"
+               "         [--strategies cube,gl,jitter,hemi,cube+interp,gl+interp,hemi+interp] [--interpolation K] [--threshold T]\n"
                "         [--ref-rows R] [--ref-stride S] [--ref-sampler hemisphere|cube] [--ref-cache FILE]\n",
                why);
   return 1;
@@ -252,7 +254,8 @@ int main(int argc, char** argv) {
     }
     if (parts.empty()) return usage("empty strategy");
     if (parts[0] == "cube") {
-    } else if (parts[0] == "jitter") s.jitter = true;
+    } else if (parts[0] == "gl") s.gl = true;
+    else if (parts[0] == "jitter") s.jitter = true;
     else if (parts[0] == "hemi") s.sampler = CaptureSampler::Hemisphere;
     else return usage(("unknown strategy " + n).c_str());
     for (size_t k = 1; k < parts.size(); ++k) {
@@ -268,6 +271,15 @@ int main(int argc, char** argv) {
     if (s.adaptive && s.sampler != CaptureSampler::Hemisphere) return usage(("+adapt needs hemi: " + n).c_str());
     strategies.push_back(s);
   }
+  // "gl": the cube texels rendered by the GL raster capture (cooker/capture/gl_radiance_capture.h).
+  std::unique_ptr<GlRadianceCapture> glCapture;
+  for (const Strategy& st : strategies)
+    if (st.gl && !glCapture) {
+      auto gl = GlRadianceCapture::create(scene, **capture);
+      if (!gl) return usage(("gl: " + gl.message()).c_str());
+      glCapture = std::move(*gl);
+      std::printf("gl: %s\n", glCapture->deviceInfo().c_str());
+    }
 
   std::printf("\n%d thread(s), median of %d run(s) (%d at res >= 32); interpolation %d passes, threshold %g; lightmapper.h: 47 s\n"
               "(x of 47 s uses CPU s / threads: the wall time on an idle machine; wall s is what this one gave)\n",
@@ -293,7 +305,7 @@ int main(int argc, char** argv) {
       for (int r = 0; r < repeat; ++r) {
         auto start = std::chrono::steady_clock::now();
         const double cpuStart = processCpuSeconds();
-        lighting = bakeLightmap(scene, *atlas, texels, **capture, ro);
+        lighting = bakeLightmap(scene, *atlas, texels, st.gl ? static_cast<const RadianceCapture&>(*glCapture) : **capture, ro);
         cpu.push_back(processCpuSeconds() - cpuStart);
         times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
