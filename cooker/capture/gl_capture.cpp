@@ -43,21 +43,29 @@ void GlRadianceScene::emissiveFromScene(const Scene& scene) {
   for (const Material& m : scene.materials) materialEmissive.push_back(m.emissive);
 }
 
+void GlRadianceScene::shapeLightsFromScene(const Scene& scene) {
+  shapeLightRadiance.clear();
+  for (const ShapeLight& l : scene.shapeLights) shapeLightRadiance.push_back(l.radiance);
+}
+
 namespace {
 
 constexpr const char* kRenderVs = R"(#version 330 core
 layout(location = 0) in vec3 a_position;  // world
 layout(location = 1) in vec2 a_uv;        // stacked-page texture coordinate
 layout(location = 2) in vec3 a_instance;  // instance index, material index, flags (1: has page, 2: double-sided)
+layout(location = 3) in vec3 a_radiance;  // per-vertex radiance (vertex-lit meshes), 0 elsewhere
 uniform mat4 u_clip;
 uniform vec3 u_eye;
 out vec3 v_rel;
 out vec2 v_uv;
+out vec3 v_radiance;
 flat out ivec3 v_ids;
 void main() {
   v_rel = a_position - u_eye;
   v_uv = a_uv;
-  v_ids = ivec3(a_instance + 0.5);
+  v_radiance = a_radiance;
+  v_ids = ivec3(floor(a_instance + 0.5));
   gl_Position = u_clip * vec4(v_rel, 1.0);
 }
 )";
@@ -65,16 +73,17 @@ void main() {
 constexpr const char* kRenderFs = R"(#version 330 core
 in vec3 v_rel;
 in vec2 v_uv;
+in vec3 v_radiance;
 flat in ivec3 v_ids;
 uniform sampler2D u_field;      // stacked lightmap pages, RGBA32F, nearest
-uniform sampler2D u_instances;  // texel (instance, 0): uniform radiance
+uniform sampler2D u_instances;  // texel (instance, 0): uniform radiance; shape lights after the instances
 uniform sampler2D u_materials;  // texel (material, 0): emissive
 uniform float u_invFar;
 uniform int u_frontIsCcw;       // 1 where the face projection keeps the winding, 0 where it mirrors it
 layout(location = 0) out vec4 o_radiance;
 void main() {
   bool front = (u_frontIsCcw == 1) == gl_FrontFacing;
-  vec3 L = texelFetch(u_instances, ivec2(v_ids.x, 0), 0).rgb;
+  vec3 L = texelFetch(u_instances, ivec2(v_ids.x, 0), 0).rgb + v_radiance;
   if (v_ids.y >= 0) L += texelFetch(u_materials, ivec2(v_ids.y, 0), 0).rgb;
   if ((v_ids.z & 1) != 0) L += texture(u_field, v_uv).rgb;
   if (!front && (v_ids.z & 2) == 0) L = vec3(0.0);
@@ -164,7 +173,8 @@ void main() {
 struct Vertex {
   float position[3];
   float uv[2];
-  float ids[3];  // instance, material, flags
+  float ids[3];       // instance (shape lights: instance count + light), material, flags
+  float radiance[3];  // GlRadianceScene::Instance::vertexRadiance
 };
 
 gfx::Texture floatTexture(int width, int height, const float* rgba) {
@@ -240,6 +250,47 @@ FaceAxes faceAxes(int face) {
   }
 }
 
+// A sphere shape light as a UV sphere of `segments` × segments/2 quads, outward counter-clockwise.
+// Its vertices lie at r·k with k² = 2π / (segments · sin(2π / segments)): the regular polygon of
+// `segments` vertices at that radius has the area of the circle of radius r, so the mesh's
+// silhouette neither shrinks (vertices on the sphere: every chord inside it) nor grows on average.
+void tessellateSphere(const glm::vec3& centre, float radius, int segments, std::vector<glm::vec3>& pos,
+                      std::vector<uint32_t>& tri) {
+  const int m = std::max(8, segments + (segments & 1)), rings = m / 2;
+  const double pi = 3.14159265358979323846;
+  const double k = std::sqrt(2.0 * pi / (double(m) * std::sin(2.0 * pi / double(m))));
+  const float r = float(double(radius) * k);
+  for (int i = 0; i <= rings; ++i) {
+    const double theta = pi * double(i) / double(rings);  // from +Y
+    for (int j = 0; j <= m; ++j) {
+      const double phi = 2.0 * pi * double(j % m) / double(m);
+      const glm::vec3 d(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(-std::sin(theta) * std::sin(phi)));
+      pos.push_back(centre + r * d);
+    }
+  }
+  const uint32_t row = uint32_t(m + 1);
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < m; ++j) {
+      const uint32_t a = uint32_t(i) * row + uint32_t(j), b = a + 1, c = a + row, d = c + 1;
+      // Seen from outside with +Y up, going round in +phi (towards −Z from +X) is counter-clockwise.
+      if (i > 0) tri.insert(tri.end(), {a, c, b});
+      if (i + 1 < rings) tri.insert(tri.end(), {b, c, d});
+    }
+}
+
+// A box shape light as the Embree capture builds it: the unit cube's corners × size through the
+// transform, outward counter-clockwise.
+void tessellateBox(const glm::mat4& transform, const glm::vec3& size, std::vector<glm::vec3>& pos,
+                   std::vector<uint32_t>& tri) {
+  static const glm::vec3 corners[8] = {{-0.5f, -0.5f, -0.5f}, {0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, -0.5f},
+                                       {-0.5f, 0.5f, -0.5f},  {-0.5f, -0.5f, 0.5f}, {0.5f, -0.5f, 0.5f},
+                                       {0.5f, 0.5f, 0.5f},    {-0.5f, 0.5f, 0.5f}};
+  static const uint32_t triangles[36] = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                         3, 6, 2, 3, 7, 6, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
+  for (const glm::vec3& c : corners) pos.push_back(glm::vec3(transform * glm::vec4(c * size, 1.0f)));
+  tri.assign(std::begin(triangles), std::end(triangles));
+}
+
 }  // namespace
 
 struct GlCapture::Impl {
@@ -257,8 +308,11 @@ struct GlCapture::Impl {
   bool skyImage = false;
   glm::vec3 skyColor{0.0f};
   float skyScale = 1.0f;
-  int instanceCount = 0, materialCount = 0;
-  std::vector<int> vertexInstance;  // Scene instance of each vertex
+  int instanceCount = 0, materialCount = 0, shapeLightCount = 0;
+  GLsizei meshIndexCount = 0;       // indices of the meshes; the shape lights' follow
+  std::vector<int> vertexInstance;  // Scene instance of each vertex (-1: a shape light)
+  std::vector<int> vertexPrimitive; // primitive within the instance's mesh
+  std::vector<uint32_t> vertexLocal; // vertex within that primitive
   std::vector<uint8_t> vertexHasUv;
   // Per cube resolution: weights and centres.
   int layoutN = 0;
@@ -297,10 +351,12 @@ Status GlCapture::Impl::build(const Scene& scene) {
       for (size_t k = 0; k < prim.positions.size(); ++k) {
         glm::vec3 p = glm::vec3(inst.transform * glm::vec4(prim.positions[k], 1.0f));
         bounds.extend(p);
-        Vertex v{{p.x, p.y, p.z}, {0.0f, 0.0f}, {float(ii), float(prim.material), float(flags)}};
+        Vertex v{{p.x, p.y, p.z}, {0.0f, 0.0f}, {float(ii), float(prim.material), float(flags)}, {0.0f, 0.0f, 0.0f}};
         vertices.push_back(v);
         uv1.push_back(k < prim.uv1.size() ? prim.uv1[k] : glm::vec2(0.0f));
         vertexInstance.push_back(int(ii));
+        vertexPrimitive.push_back(int(&prim - scene.meshes[size_t(inst.mesh)].primitives.data()));
+        vertexLocal.push_back(uint32_t(k));
         vertexHasUv.push_back(k < prim.uv1.size() ? 1 : 0);
       }
       for (uint32_t i : prim.indices) indices.push_back(base + i);
@@ -308,6 +364,31 @@ Status GlCapture::Impl::build(const Scene& scene) {
   }
   instanceCount = int(scene.instances.size());
   materialCount = int(scene.materials.size());
+  meshIndexCount = GLsizei(indices.size());
+  // Shape lights after the meshes: instance id instanceCount + light (their radiance follows the
+  // instances' in u_instances), no material, double-sided (they send from both sides).
+  shapeLightCount = int(scene.shapeLights.size());
+  for (size_t li = 0; li < scene.shapeLights.size(); ++li) {
+    const ShapeLight& light = scene.shapeLights[li];
+    std::vector<glm::vec3> pos;
+    std::vector<uint32_t> tri;
+    if (light.type == ShapeType::Sphere) {
+      tessellateSphere(glm::vec3(light.transform[3]), light.radius, setup.sphereSegments, pos, tri);
+    } else {
+      tessellateBox(light.transform, light.size, pos, tri);
+    }
+    const uint32_t base = uint32_t(vertices.size());
+    for (const glm::vec3& p : pos) {
+      bounds.extend(p);
+      vertices.push_back(Vertex{{p.x, p.y, p.z}, {0.0f, 0.0f}, {float(instanceCount + int(li)), -1.0f, 2.0f}, {0.0f, 0.0f, 0.0f}});
+      uv1.push_back(glm::vec2(0.0f));
+      vertexInstance.push_back(-1);
+      vertexPrimitive.push_back(-1);
+      vertexLocal.push_back(0);
+      vertexHasUv.push_back(0);
+    }
+    for (uint32_t i : tri) indices.push_back(base + i);
+  }
 
   auto r = gfx::linkProgram(gfx::FeatureLevel::Gl3, {}, "gl_capture.vert", "gl_capture_render.frag", kRenderVs, kRenderFs);
   if (!r) return r.error();
@@ -322,12 +403,15 @@ Status GlCapture::Impl::build(const Scene& scene) {
   GLuint vaos[2] = {0, 0};
   glGenVertexArrays(2, vaos);
   vao = gfx::VertexArray(vaos[0]);
-  for (size_t t = 0; t < indices.size() / 3; t += kClusterTriangles) {
+  // Clusters of the meshes, then of the shape lights (an occlusionOnly capture skips the latter).
+  for (size_t t = 0; t < indices.size() / 3;) {
+    const size_t end = t < size_t(meshIndexCount) / 3 ? size_t(meshIndexCount) / 3 : indices.size() / 3;
     Cluster c;
     c.first = GLsizei(t * 3);
-    c.count = GLsizei(std::min(kClusterTriangles, indices.size() / 3 - t) * 3);
+    c.count = GLsizei(std::min(kClusterTriangles, end - t) * 3);
     c.lo = c.hi = glm::vec3(vertices[indices[t * 3]].position[0], vertices[indices[t * 3]].position[1],
                             vertices[indices[t * 3]].position[2]);
+    t += size_t(c.count) / 3;
     for (GLsizei k = 0; k < c.count; ++k) {
       const float* q = vertices[indices[size_t(c.first + k)]].position;
       c.lo = glm::min(c.lo, glm::vec3(q[0], q[1], q[2]));
@@ -349,6 +433,8 @@ Status GlCapture::Impl::build(const Scene& scene) {
   glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, ids)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, radiance)));
   glBindVertexArray(0);
   indexCount = GLsizei(indices.size());
 
@@ -450,6 +536,12 @@ Status GlCapture::setRadiance(const GlRadianceScene& field) {
   for (size_t k = 0; k < v.size(); ++k) {
     const int ii = m.vertexInstance[k];
     int flags = int(v[k].ids[2] + 0.5f) & 2;
+    if (size_t(ii) < field.instances.size()) {
+      const auto& vr = field.instances[size_t(ii)].vertexRadiance;
+      const size_t pi = size_t(m.vertexPrimitive[k]);
+      if (pi < vr.size() && m.vertexLocal[k] < vr[pi].size())
+        for (int c = 0; c < 3; ++c) v[k].radiance[c] = vr[pi][m.vertexLocal[k]][c];
+    }
     if (size_t(ii) < field.instances.size() && m.vertexHasUv[k]) {
       const GlRadianceScene::Instance& fi = field.instances[size_t(ii)];
       if (fi.page >= 0 && size_t(fi.page) < field.pages.size()) {
@@ -466,10 +558,15 @@ Status GlCapture::setRadiance(const GlRadianceScene& field) {
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
-  std::vector<float> inst(size_t(std::max(1, m.instanceCount)) * 4, 0.0f);
+  // The instances' uniform radiance, then the shape lights'.
+  const int instanceTexels = std::max(1, m.instanceCount + m.shapeLightCount);
+  std::vector<float> inst(size_t(instanceTexels) * 4, 0.0f);
   for (size_t i = 0; i < field.instances.size() && i < size_t(m.instanceCount); ++i)
     for (int c = 0; c < 3; ++c) inst[i * 4 + size_t(c)] = field.instances[i].radiance[c];
-  m.instanceTex = floatTexture(std::max(1, m.instanceCount), 1, inst.data());
+  for (size_t i = 0; i < field.shapeLightRadiance.size() && i < size_t(m.shapeLightCount); ++i)
+    for (int c = 0; c < 3; ++c) inst[(size_t(m.instanceCount) + i) * 4 + size_t(c)] = field.shapeLightRadiance[i][c];
+  if (instanceTexels > maxSize) return makeError("GL capture: more instances and shape lights than GL_MAX_TEXTURE_SIZE");
+  m.instanceTex = floatTexture(instanceTexels, 1, inst.data());
   std::vector<float> mat(size_t(std::max(1, m.materialCount)) * 4, 0.0f);
   for (size_t i = 0; i < field.materialEmissive.size() && i < size_t(m.materialCount); ++i)
     for (int c = 0; c < 3; ++c) mat[i * 4 + size_t(c)] = field.materialEmissive[i][c];
@@ -659,6 +756,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         const int planeCount = p.fullSphere ? 4 : 5;
         GLsizei runFirst = 0, runCount = 0;
         for (const Impl::Cluster& c : m.clusters) {
+          if (options.occlusionOnly && c.first >= m.meshIndexCount) break;  // shape lights do not occlude there
           const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
           bool outside = false;
           for (int q = 0; m.setup.cullClusters && q < planeCount && !outside; ++q) {

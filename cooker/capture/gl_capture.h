@@ -55,10 +55,25 @@ struct GlRadianceScene {
     int page = -1;
     glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
     glm::vec3 radiance{0.0f};
+    // Per-vertex outgoing radiance, [primitive][vertex] of the instance's mesh (the radiosity's
+    // vertex-lit meshes, cooker/radiosity/radiosity.cpp HitShader::fieldAt): interpolated across
+    // each triangle with the hit's barycentrics (perspective-correct, so the same world-space
+    // weights as a ray's hit) and added to what the instance sends. Empty, or a primitive
+    // whose list is shorter than its vertices: none (0) for that primitive.
+    std::vector<std::vector<glm::vec3>> vertexRadiance{};  // {}: aggregate initialisers of the first four stay complete
   };
   std::vector<Instance> instances;
   // Emitted radiance per Scene::materials index (missing: 0), added to the page's value.
   std::vector<glm::vec3> materialEmissive;
+  // Radiance per Scene::shapeLights index (missing: 0). Shape lights are drawn (tessellated
+  // spheres, boxes) in every capture but an occlusionOnly one (the Embree occlusion rays ignore
+  // them too): a black one still blocks, as in the Embree capture, where the radiosity's
+  // shader returns their radiance only in the pass that sees the emitters. They send it from both
+  // sides (that shader ignores the side), and a ray that meets one from inside counts as a back face.
+  std::vector<glm::vec3> shapeLightRadiance;
+
+  // shapeLightRadiance from the scene's shape lights (ShapeLight::radiance).
+  void shapeLightsFromScene(const Scene& scene);
 
   // materialEmissive from the scene's materials (Material::emissive).
   void emissiveFromScene(const Scene& scene);
@@ -75,6 +90,11 @@ struct GlCaptureSetup {
   // Per face, skip the clusters of 32 consecutive triangles that lie wholly outside its frustum or
   // below a hemisphere point's surface (the same pixels either way; tested).
   bool cullClusters = true;
+  // Segments around a sphere shape light's equator (rings: half as many). The tessellation's
+  // vertices lie slightly outside the sphere so that its silhouette's area equals the disc's
+  // (gl_capture.cpp); the ray-traced sphere and this mesh then disagree only on texels whose
+  // centre lies within ≈ r·π²/(2·segments²) of the silhouette.
+  int sphereSegments = 64;
   bool debugContext = false;
 };
 

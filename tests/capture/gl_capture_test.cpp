@@ -2,6 +2,8 @@
 // capture. Skips where no GL 3.3 core context can be made.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -332,6 +334,146 @@ TEST(GlCapture, ClusterCullingKeepsTheSameBytes) {
   double sky = 0.0;
   for (const auto& sh : a->sh) sky += sh.c[0].z;
   EXPECT_GT(sky, 0.0);
+}
+
+// The largest difference of the 12 SH values of GL against Embree, relative to the point's largest DC.
+double shDifference(const CaptureResult& gl, const CaptureResult& embree, size_t i) {
+  double dc = 1e-12, worst = 0.0;
+  for (int c = 0; c < 3; ++c) dc = std::max(dc, double(std::abs(embree.sh[i].c[0][c])));
+  for (int k = 0; k < 4; ++k)
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, double(std::abs(gl.sh[i].c[size_t(k)][c] - embree.sh[i].c[size_t(k)][c])));
+  return worst / dc;
+}
+
+// A vertex-lit room (every wall's four vertices a different radiance; no lightmap page) with a
+// vertex-lit block inside: the GL render interpolates GlRadianceScene::Instance::vertexRadiance
+// across each triangle as the radiosity's HitShader::fieldAt does with a ray hit's barycentrics.
+// Against the Embree capture of the same texels with a RadianceFn doing that interpolation: the
+// same directions, so they differ only on texels whose centre lies on an edge between two walls
+// (the fill rule against the ray's intersection) and by float rounding: within 1 % of the DC.
+TEST(GlCapture, VertexRadianceMatchesEmbree) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.5f));
+  glim::test::addBox(s, {-1, 0, -1}, {1, 2, 1}, /*inward=*/true, mat);
+  glim::test::addBox(s, {0.2f, 0.0f, -0.6f}, {0.7f, 0.9f, -0.1f}, /*inward=*/false, mat);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<std::vector<std::vector<glm::vec3>>> lo(s.instances.size());  // [instance][primitive][vertex]
+  GlRadianceScene field;
+  field.sky = glm::vec3(50.0f);  // closed room: must not leak in
+  for (size_t ii = 0; ii < s.instances.size(); ++ii) {
+    for (const Primitive& p : s.meshes[size_t(s.instances[ii].mesh)].primitives) {
+      lo[ii].emplace_back();
+      for (size_t k = 0; k < p.positions.size(); ++k) lo[ii].back().push_back({0.2f + 2.0f * u(rng), 0.1f + u(rng), 3.0f * u(rng)});
+    }
+    GlRadianceScene::Instance fi;
+    fi.vertexRadiance = lo[ii];
+    field.instances.push_back(fi);
+  }
+  GL_CAPTURE_OR_SKIP(gl, s);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  auto embree = makeEmbreeCapture(s);
+  ASSERT_TRUE(embree.ok()) << embree.message();
+  const RadianceFn interpolate = [&](const SurfaceHit& h, const glm::vec3&) {
+    if (h.kind != SurfaceHit::Kind::Mesh || h.backFace) return glm::vec3(0.0f);
+    const Primitive& p = s.meshes[size_t(s.instances[size_t(h.instance)].mesh)].primitives[size_t(h.primitive)];
+    const uint32_t* idx = &p.indices[size_t(h.triangle) * 3];
+    const auto& v = lo[size_t(h.instance)][size_t(h.primitive)];
+    const float w1 = h.barycentric.x, w2 = h.barycentric.y, w0 = 1.0f - w1 - w2;
+    return w0 * v[idx[0]] + w1 * v[idx[1]] + w2 * v[idx[2]];
+  };
+  const std::vector<CapturePoint> pts = {
+      {{0, 1, 0}, {0, 1, 0}},
+      {{-0.5f, 0, 0.5f}, {0, 1, 0}},
+      {{-0.3f, 1.4f, 0.6f}, glm::normalize(glm::vec3(1, -1, -0.5f))},
+      {{-1, 1.2f, -0.4f}, {1, 0, 0}},
+      {{0.45f, 0.9f, -0.35f}, {0, 1, 0}},  // on top of the block
+      {{-0.2f, 0.8f, 0.1f}, {0, 1, 0}, /*fullSphere=*/true},
+  };
+  CaptureOptions o;
+  o.cubeResolution = 32;
+  auto g = gl.capture(pts, o);
+  ASSERT_TRUE(g.ok()) << g.message();
+  const CaptureResult e = (*embree)->capture(pts, interpolate, o);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double d = shDifference(*g, e, i);
+    std::printf("vertex radiance, point %zu: GL E = %.4f, Embree E = %.4f, largest SH difference %.2e of the DC\n", i,
+                irradiance(*g, i, pts[i].normal), irradiance(e, i, pts[i].normal), d);
+    EXPECT_LE(d, 0.01) << "point " << i;
+    EXPECT_GT(irradiance(*g, i, pts[i].normal, 2), 0.5) << "point " << i << " sees the vertex-lit walls";
+  }
+}
+
+// A sphere and a rotated box shape light over a black ground under a dim sky, against the Embree
+// capture (rays hit the exact sphere). With their radiance they shine; without it (a pass that
+// does not see the emitters) they are black and still block the sky. The GL sphere is a UV sphere
+// of 64 segments whose silhouette has the disc's area (GlCaptureSetup::sphereSegments): the two
+// disagree only on texels whose centre falls between the polygon and the circle (≈ 0.1 % of the
+// radius wide) or on an edge of the box; allowed 1 % of the DC at cube 32, as the vertex-lit test.
+// Measured: 1.2e-7 of the DC at these 45 points, float rounding (no texel centre fell in between).
+TEST(GlCapture, ShapeLightsMatchEmbree) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.5f));
+  glim::test::addGround(s, 50.0f, mat);
+  ShapeLight sphere;
+  sphere.type = ShapeType::Sphere;
+  sphere.radius = 0.5f;
+  sphere.transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, 0.0f));
+  sphere.radiance = glm::vec3(4.0f, 2.0f, 1.0f);
+  s.shapeLights.push_back(sphere);
+  ShapeLight box;
+  box.type = ShapeType::Box;
+  box.size = glm::vec3(0.6f, 0.4f, 0.8f);
+  box.transform = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(1.5f, 1.0f, -0.5f)), 0.6f, glm::normalize(glm::vec3(1, 2, 0.5f)));
+  box.radiance = glm::vec3(0.5f, 1.0f, 3.0f);
+  s.shapeLights.push_back(box);
+  GL_CAPTURE_OR_SKIP(gl, s);
+  auto embree = makeEmbreeCapture(s);
+  ASSERT_TRUE(embree.ok()) << embree.message();
+  const std::vector<CapturePoint> named = {
+      {{0, 0, 0}, {0, 1, 0}},         // under the sphere
+      {{0.8f, 0, 0.3f}, {0, 1, 0}},
+      {{1.4f, 0, -0.4f}, {0, 1, 0}},  // under the box
+      {{0.5f, 1.2f, 0.2f}, {0, 1, 0}, /*fullSphere=*/true},
+      {{0.0f, 2.0f, 0.0f}, {0, 1, 0}, /*fullSphere=*/true},  // inside the sphere: back faces
+  };
+  std::vector<CapturePoint> pts = named;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(-2.5f, 2.5f);
+  for (int i = 0; i < 40; ++i) pts.push_back({{u(rng), 0.0f, u(rng)}, {0, 1, 0}});
+  CaptureOptions o;
+  o.cubeResolution = 32;
+  const glm::vec3 skyL(0.2f, 0.3f, 0.4f);
+  for (int lit = 1; lit >= 0; --lit) {
+    GlRadianceScene field;
+    field.sky = skyL;
+    if (lit) field.shapeLightsFromScene(s);
+    ASSERT_TRUE(gl.setRadiance(field).ok());
+    auto g = gl.capture(pts, o);
+    ASSERT_TRUE(g.ok()) << g.message();
+    const CaptureResult e = (*embree)->capture(pts, [&](const SurfaceHit& h, const glm::vec3&) {
+      if (h.kind == SurfaceHit::Kind::Miss) return skyL;
+      if (h.kind == SurfaceHit::Kind::ShapeLight && lit) return s.shapeLights[size_t(h.shapeLight)].radiance;
+      return glm::vec3(0.0f);
+    }, o);
+    double worst = 0.0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double d = shDifference(*g, e, i);
+      if (i < named.size())
+        std::printf("shape lights %s, point %zu: GL E = %.4f, Embree E = %.4f, largest SH difference %.2e of the DC\n",
+                    lit ? "lit" : "black", i, irradiance(*g, i, pts[i].normal), irradiance(e, i, pts[i].normal), d);
+      if (i != 4 || lit) worst = std::max(worst, d);
+      if (i == 4 && !lit) {
+        EXPECT_EQ(g->sh[i].c[0], glm::vec3(0.0f)) << "inside a black sphere";
+      } else {
+        EXPECT_LE(d, 0.01) << (lit ? "lit" : "black") << " point " << i;
+      }
+      EXPECT_NEAR(g->backFaceFraction[i], e.backFaceFraction[i], 0.002) << i;
+    }
+    std::printf("shape lights %s, %zu points: largest SH difference %.2e of the DC\n", lit ? "lit" : "black", pts.size(), worst);
+    EXPECT_FLOAT_EQ(g->backFaceFraction[4], 1.0f) << "inside the sphere every texel sees its inside";
+  }
 }
 
 TEST(GlCapture, RefusesSamplersItDoesNotRender) {
