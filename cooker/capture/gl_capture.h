@@ -45,6 +45,11 @@ struct GlCaptureSetup {
   // Per face, skip the clusters of 32 consecutive triangles that lie wholly outside its frustum or
   // below a hemisphere point's surface (the same pixels either way; tested).
   bool cullClusters = true;
+  // Segments around a sphere shape light's equator (rings: half as many). The tessellation's
+  // vertices lie slightly outside the sphere so that its silhouette's area equals the disc's
+  // (gl_capture.cpp); the ray-traced sphere and this mesh then disagree only on texels whose
+  // centre lies within ≈ r·π²/(2·segments²) of the silhouette.
+  int sphereSegments = 64;
   bool debugContext = false;
 };
 

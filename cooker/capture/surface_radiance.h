@@ -35,22 +35,35 @@ struct SurfaceRadiance {
   std::vector<SurfaceRadiancePage> pages;
   bool bilinear = false;
   // Per Scene::instances index (missing entries: no page, radiance 0): which page the
-  // instance's TEXCOORD_1 addresses, its atlas rectangle (page uv = uv1 · scale + offset), a
+  // instance's TEXCOORD_1 addresses, its atlas rectangle (page uv = uv1 · scale + offset), and a
   // uniform radiance added to everything it sends (probe-lit instances: their constant
-  // outgoing radiance), and per primitive and vertex of its mesh a radiance interpolated
-  // across each triangle (vertex-lit meshes; empty: none).
+  // outgoing radiance).
   struct Instance {
     int page = -1;
     glm::vec2 uvScale{1.0f}, uvOffset{0.0f};
     glm::vec3 radiance{0.0f};
-    std::vector<std::vector<glm::vec3>> vertexRadiance;  // [primitive][vertex]
+    // Per-vertex outgoing radiance, [primitive][vertex] of the instance's mesh (the radiosity's
+    // vertex-lit meshes, cooker/radiosity/radiosity.cpp HitShader::fieldAt): interpolated across
+    // each triangle with the hit's barycentrics (perspective-correct, so the same world-space
+    // weights as a ray's hit) and added to what the instance sends. Empty, or a primitive
+    // whose list is shorter than its vertices: none (0) for that primitive.
+    std::vector<std::vector<glm::vec3>> vertexRadiance{};  // {}: aggregate initialisers of the first four stay complete
   };
   std::vector<Instance> instances;
   // Emitted radiance per Scene::materials index (missing: 0), added to the page's value.
   std::vector<glm::vec3> materialEmissive;
-  // Radiance of each Scene::shapeLights entry (missing: 0). A shape light blocks whatever its
-  // radiance, as it does for the Embree capture's rays.
+  // Radiance per Scene::shapeLights index (missing: 0). Shape lights are drawn (tessellated
+  // spheres, boxes) in every capture but an occlusionOnly one (the Embree occlusion rays ignore
+  // them too): a black one still blocks, as in the Embree capture, where the radiosity's
+  // shader returns their radiance only in the pass that sees the emitters. They send it from both
+  // sides (that shader ignores the side), and a ray that meets one from inside counts as a back face.
   std::vector<glm::vec3> shapeLightRadiance;
+
+  // shapeLightRadiance from the scene's shape lights (ShapeLight::radiance).
+  void shapeLightsFromScene(const Scene& scene) {
+    shapeLightRadiance.clear();
+    for (const ShapeLight& l : scene.shapeLights) shapeLightRadiance.push_back(l.radiance);
+  }
 
   // materialEmissive from the scene's materials (Material::emissive).
   void emissiveFromScene(const Scene& scene) {

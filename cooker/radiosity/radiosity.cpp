@@ -574,7 +574,7 @@ SurfaceRadiance surfaceRadianceOf(const Scene& scene, const AtlasLayout& atlas, 
   SurfaceRadiance d;
   if (emitters) {
     skyAsData(scene.sky, d);
-    for (const ShapeLight& l : scene.shapeLights) d.shapeLightRadiance.push_back(l.radiance);
+    d.shapeLightsFromScene(scene);
   } else {
     d.shapeLightRadiance.assign(scene.shapeLights.size(), glm::vec3(0.0f));
   }

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "cooker/capture/gl_radiance_capture.h"
 #include "cooker/plan/bake_plan.h"
 #include "cooker/plan/option_table.h"
@@ -58,6 +60,7 @@ Baked bakeEmbree(const Scene& s, float texelsPerMeter, const RadiosityOptions& r
 // texels whose reference is above `floor` of the mean.
 struct Agreement {
   double rms = 0.0, mean = 0.0, max = 0.0;
+  double rmsOfMean = 0.0;  // RMS of (a − b) over the reference's mean
   size_t texels = 0;
 };
 Agreement compare(const Baked& a, const Baked& b, double floor = 0.05) {
@@ -77,6 +80,7 @@ Agreement compare(const Baked& a, const Baked& b, double floor = 0.05) {
       const double ref = glim::math::luma(b.irradiance[pg][i]);
       if (ref < floor * meanRef) continue;
       const double d = (glim::math::luma(a.irradiance[pg][i]) - ref) / ref;
+      g.rmsOfMean += (d * ref / meanRef) * (d * ref / meanRef);
       g.rms += d * d;
       g.mean += d;
       g.max = std::max(g.max, std::abs(d));
@@ -84,6 +88,7 @@ Agreement compare(const Baked& a, const Baked& b, double floor = 0.05) {
     }
   if (g.texels > 0) {
     g.rms = std::sqrt(g.rms / double(g.texels));
+    g.rmsOfMean = std::sqrt(g.rmsOfMean / double(g.texels));
     g.mean /= double(g.texels);
   }
   return g;
@@ -171,6 +176,43 @@ TEST(GlRadiosity, SkyAndBouncesAgreeWithTheEmbreeCaptureOfTheSameCubeTexels) {
     EXPECT_GT(gl.lighting.passes[1].energy, 0.01 * gl.lighting.passes[0].energy);
     EXPECT_NEAR(gl.lighting.passes[1].energy, em.lighting.passes[1].energy, 0.005 * em.lighting.passes[1].energy);
   }
+}
+
+TEST(GlRadiosity, ShapeLightsAndVertexLitMeshesAgreeWithTheEmbreeCapture) {
+  REQUIRE_GL();
+  // No sky: a sphere light over the ground lights it (pass 1), and a vertex-lit box (no lightmap
+  // UVs) beside the lightmapped one sends its share back in pass 2 from its vertices' radiance.
+  Scene s;
+  addGround(s, 4.0f, addMaterial(s, glm::vec3(0.6f)));
+  addBox(s, glm::vec3(-1.0f, 0.0f, -1.0f), glm::vec3(0.0f, 1.0f, 0.0f), /*inward=*/false,
+         addMaterial(s, glm::vec3(0.8f, 0.5f, 0.3f)));
+  glim::test::addSolidBox(s, glm::vec3(1.0f, 0.0f, -0.5f), glm::vec3(2.0f, 1.5f, 0.5f));
+  s.meshes.back().primitives[0].material = addMaterial(s, glm::vec3(0.9f));
+  ShapeLight light;
+  light.type = ShapeType::Sphere;
+  light.radius = 0.6f;
+  light.radiance = glm::vec3(5.0f);
+  light.transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 2.2f, 1.0f));
+  s.shapeLights.push_back(light);
+  RadiosityOptions ro = cubeOptions(32);
+  ro.bounces = 2;
+  const Baked gl = bakeGl(s, 6.0f, ro);
+  const Baked em = bakeEmbree(s, 6.0f, ro);
+  ASSERT_EQ(gl.lighting.passes.size(), 3u);
+  const Agreement g = compare(gl, em);
+  std::printf("shape light + vertex-lit: %zu texels, rms %.4f (of the mean %.4f), mean %+.4f, max %.4f; pass energies %.4g %.4g / %.4g %.4g\n",
+              g.texels, g.rms, g.rmsOfMean, g.mean, g.max, gl.lighting.passes[0].energy, gl.lighting.passes[1].energy,
+              em.lighting.passes[0].energy, em.lighting.passes[1].energy);
+  // The sphere covers about a hundred cube texels from most points (cube 32; at 16 it is a few
+  // dozen and the two samplings alias differently: 6 % RMS); in the box's penumbra, where only a
+  // sliver of it shows over the edge, one texel more or less of the tessellated silhouette against
+  // the ray-traced sphere is a large share of a dim texel's light. So the per-texel error is
+  // bounded against the mean irradiance as well as relative.
+  EXPECT_LT(g.rmsOfMean, 0.015) << "relative rms " << g.rms << ", max " << g.max;
+  EXPECT_LT(g.rms, 0.03);
+  EXPECT_LT(std::abs(g.mean), 0.003);
+  for (size_t p = 0; p < 2; ++p)
+    EXPECT_NEAR(gl.lighting.passes[p].energy, em.lighting.passes[p].energy, 0.005 * em.lighting.passes[p].energy) << p;
 }
 
 TEST(GlRadiosity, InterpolatedBakeStaysNearTheEmbreeOne) {
