@@ -9,13 +9,19 @@
 //     0 = nothing (sky), 1 = a front face, 2 = a back face.
 //  2. Project and sum rows: one fragment per tile column and atlas row loops over the row's N
 //     texels: sky radiance for alpha 0 (evaluated at the texel centre), the texel's radiance
-//     otherwise, times the four weights Y_i × solid angle (a N×6N RGBA32F texture of
-//     CubeLayout::weights), masked to the point's hemisphere (dot(centre, normal) > 0, as the
+//     otherwise, times the four weights Y_i × solid angle (formed from a N×6N RGBA32F texture of the texel
+//     centres and CubeLayout::solidAngles, or fetched from one of CubeLayout::weights), masked to the point's hemisphere (dot(centre, normal) > 0, as the
 //     Embree capture drops those rays) unless fullSphere. Four colour targets: target c holds
 //     coefficient c's RGB; alpha of target 0 counts back-face texels, of target 1 the texels kept.
 //  3. Sum N rows per face, then the 6 faces: one pixel per point in each of the four targets,
 //     read back (16 floats per point).
 // Every sum is a fixed-order loop in one fragment: the same bytes on every run of a driver.
+//
+// Per point the CPU picks, for each face, the triangles that can cover one of its kept texels (a
+// per-vertex outcode against the face pyramid's side planes, the eye plane and the surface plane;
+// a triangle whose three codes share a bit is left out) and writes all the batch's face lists into
+// one index buffer; each face is then one draw, scissored to its kept texels, after a clear of just
+// that rectangle (GlCaptureSetup::cullClusters, clearPerFace).
 //
 // Back faces: the Embree capture reports back-face hits to its RadianceFn, and the radiosity
 // pass returns no light from the back of a single-sided material (cooker/radiosity/radiosity.cpp)
@@ -102,7 +108,8 @@ void main() {
 constexpr const char* kProjectFs = R"(#version 330 core
 uniform sampler2D u_radiance;  // the atlas
 uniform sampler2D u_weights;   // N x 6N: Y_i x solid angle
-uniform sampler2D u_centres;   // N x 6N: texel centre direction
+uniform sampler2D u_centres;   // N x 6N: texel centre direction, solid angle
+uniform int u_fromSolidAngle;  // 1: the weights from the centre and solid angle, 0: from u_weights
 uniform sampler2D u_points;    // tile grid: normal, w = 1 full sphere, 0 hemisphere, -1 no point
 uniform sampler2D u_sky;       // equirect sky (u_skyImage = 1)
 uniform int u_n;
@@ -130,10 +137,12 @@ void main() {
   vec4 a0 = vec4(0.0), a1 = vec4(0.0), a2 = vec4(0.0), a3 = vec4(0.0);
   if (point.w >= 0.0) {
     for (int i = 0; i < u_n; ++i) {
-      vec3 dir = texelFetch(u_centres, ivec2(i, ly), 0).xyz;
+      vec4 cw = texelFetch(u_centres, ivec2(i, ly), 0);
+      vec3 dir = cw.xyz;
       if (point.w == 0.0 && !(dot(dir, point.xyz) > 0.0)) continue;
       vec4 t = texelFetch(u_radiance, ivec2(tx * u_n + i, y), 0);
-      vec4 w = texelFetch(u_weights, ivec2(i, ly), 0);
+      vec4 w = u_fromSolidAngle == 1 ? cw.w * vec4(0.28209479177387814, 0.4886025119029199 * dir.yzx)
+                                     : texelFetch(u_weights, ivec2(i, ly), 0);
       vec3 L = t.a == 0.0 ? sky(dir) : t.rgb;
       a0 += vec4(w.x * L, t.a == 2.0 ? 1.0 : 0.0);
       a1 += vec4(w.y * L, 1.0);
@@ -177,10 +186,10 @@ struct Vertex {
   float radiance[3];  // GlRadianceScene::Instance::vertexRadiance
 };
 
-gfx::Texture floatTexture(int width, int height, const float* rgba) {
+gfx::Texture floatTexture(int width, int height, const float* rgba, GLenum format = GL_RGBA32F) {
   gfx::Texture t = gfx::makeTexture();
   glBindTexture(GL_TEXTURE_2D, t.get());
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, rgba);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), width, height, 0, GL_RGBA, GL_FLOAT, rgba);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -204,7 +213,7 @@ struct Target {
   gfx::Framebuffer fbo;
 };
 
-Result<Target> makeTarget(int width, int height, int count, bool depth, const char* what) {
+Result<Target> makeTarget(int width, int height, int count, bool depth, const char* what, GLenum format = GL_RGBA32F) {
   Target t;
   t.width = width;
   t.height = height;
@@ -214,7 +223,7 @@ Result<Target> makeTarget(int width, int height, int count, bool depth, const ch
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   GLenum buffers[4];
   for (int i = 0; i < count; ++i) {
-    t.colour[i] = floatTexture(width, height, nullptr);
+    t.colour[i] = floatTexture(width, height, nullptr, format);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, t.colour[i].get(), 0);
     buffers[i] = GLenum(GL_COLOR_ATTACHMENT0 + i);
   }
@@ -229,7 +238,7 @@ Result<Target> makeTarget(int width, int height, int count, bool depth, const ch
     char b[16];
     std::snprintf(b, sizeof b, "%04X", status);
     return makeError(std::string("GL capture: ") + what + " (" + std::to_string(count) +
-                     " RGBA32F targets) is not renderable on this context: framebuffer status 0x" + b +
+                     (format == GL_RGBA16F ? " RGBA16F" : " RGBA32F") + " targets) is not renderable on this context: framebuffer status 0x" + b +
                      "; the GL capture needs float render targets");
   }
   return t;
@@ -297,7 +306,7 @@ struct GlCapture::Impl {
   std::unique_ptr<platform::HeadlessContext> context;
   GlCaptureSetup setup;
   Bounds bounds;
-  gfx::Buffer vbo, ibo;
+  gfx::Buffer vbo, ibo, faceIbo;  // ibo: every triangle; faceIbo: a batch's face lists (culling)
   gfx::VertexArray vao, emptyVao;
   GLsizei indexCount = 0;
   std::vector<Vertex> vertices;  // before the field's uv mapping
@@ -320,7 +329,8 @@ struct GlCapture::Impl {
   CubeLayout layout;
   std::string info;
   // Runs of kClusterTriangles consecutive triangles of the index buffer with their world bounds:
-  // each face's draw skips the clusters wholly outside its frustum or below the point's surface.
+  // each face first skips the clusters wholly outside its frustum or below the point's surface,
+  // then tests the triangles of the rest one by one.
   struct Cluster {
     glm::vec3 lo, hi;
     GLsizei first = 0, count = 0;  // indices
@@ -422,6 +432,7 @@ Status GlCapture::Impl::build(const Scene& scene) {
   emptyVao = gfx::VertexArray(vaos[1]);
   vbo = gfx::makeBuffer();
   ibo = gfx::makeBuffer();
+  faceIbo = gfx::makeBuffer();
   glBindVertexArray(vao.get());
   glBindBuffer(GL_ARRAY_BUFFER, vbo.get());
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
@@ -452,6 +463,7 @@ Status GlCapture::Impl::uploadLayout(int n) {
         const size_t k = layout.index(f, i, j);  // = row (f·n + j) of the N×6N texture, column i
         for (int q = 0; q < 4; ++q) w[k * 4 + size_t(q)] = float(layout.weights[k][size_t(q)]);
         for (int q = 0; q < 3; ++q) c[k * 4 + size_t(q)] = layout.centres[k][q];
+        c[k * 4 + 3] = float(layout.solidAngles[k]);
       }
   weightTex = floatTexture(n, 6 * n, w.data());
   centreTex = floatTexture(n, 6 * n, c.data());
@@ -468,7 +480,7 @@ GlCapture::~GlCapture() {
     m.render.reset();
     m.project.reset();
     m.sum.reset();
-    m.vbo.reset(); m.ibo.reset(); m.vao.reset(); m.emptyVao.reset();
+    m.vbo.reset(); m.ibo.reset(); m.faceIbo.reset(); m.vao.reset(); m.emptyVao.reset();
     m.field.reset(); m.instanceTex.reset(); m.materialTex.reset(); m.skyTex.reset();
     m.weightTex.reset(); m.centreTex.reset();
     m.targets.reset();
@@ -614,8 +626,9 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
   // per batch of texels with the same resolution): allocating and first touching them costs more
   // than a batch's reduction.
   if (!m.targets || m.targetsKey != glm::ivec3(cols, rows, n)) {
+    // (The tile grid and the atlas format fix the targets; the format is fixed per GlCapture.)
     m.targets.reset();
-    auto atlasT = makeTarget(cols * n, rows * 6 * n, 1, true, "the face atlas");
+    auto atlasT = makeTarget(cols * n, rows * 6 * n, 1, true, "the face atlas", m.setup.halfFloatAtlas ? GL_RGBA16F : GL_RGBA32F);
     if (!atlasT) return atlasT.error();
     auto rowT = makeTarget(cols, rows * 6 * n, 4, false, "the row sums");
     if (!rowT) return rowT.error();
@@ -648,6 +661,22 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW.
     frontIsCcw[f] = glm::determinant(glm::mat3(axes[f].u, axes[f].v, axes[f].a)) < 0.0f ? 1 : 0;
   }
+  // Shape lights do not occlude an occlusionOnly capture (the Embree occlusion rays ignore them).
+  const GLsizei drawnIndices = options.occlusionOnly ? m.meshIndexCount : m.indexCount;
+  std::vector<uint32_t> faceIndices;  // the batch's faces' triangles
+  constexpr size_t kMaxFaceIndices = size_t(1) << 22;  // 16 MiB of indices per upload
+  struct FacePlan {
+    bool drawn = false;
+    int i0 = 0, i1 = 0, j0 = 0, j1 = 0;  // scissor, texels of the face
+    size_t first = 0, count = 0;         // in faceIndices
+  };
+  struct PointPlan {
+    bool planned = false;
+    glm::vec3 eye{0.0f};
+    float invFar = 0.0f, za = 0.0f, zb = 0.0f;
+    FacePlan plan[6];
+  };
+  std::vector<PointPlan> pointPlans(static_cast<size_t>(perBatch));
   std::vector<float> pointData(size_t(perBatch) * 4);
   std::vector<float> readback[4];
   for (auto& r : readback) r.resize(size_t(perBatch) * 4);
@@ -660,10 +689,11 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     glClearColor(0, 0, 0, 0);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!m.setup.clearPerFace) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (m.setup.cullClusters) glEnable(GL_SCISSOR_TEST);
+    const bool scissor = m.setup.cullClusters || m.setup.clearPerFace;
+    if (scissor) glEnable(GL_SCISSOR_TEST);
     glUseProgram(m.render->name());
     glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_field")));
     glBindTexture(GL_TEXTURE_2D, m.field.get());
@@ -672,16 +702,24 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     glActiveTexture(GLenum(GL_TEXTURE0 + m.render->samplerUnit("u_materials")));
     glBindTexture(GL_TEXTURE_2D, m.materialTex.get());
     glBindVertexArray(m.vao.get());
+    // The VAO's index buffer: the batch's face lists where culling, else every triangle.
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.setup.cullClusters ? m.faceIbo.get() : m.ibo.get());
     const GLint uClip = m.render->uniform("u_clip"), uEye = m.render->uniform("u_eye");
     const GLint uInvFar = m.render->uniform("u_invFar"), uFront = m.render->uniform("u_frontIsCcw");
     std::fill(pointData.begin(), pointData.end(), -1.0f);
-    for (size_t k = 0; k < count; ++k) {
+    // Plan points until their face lists reach kMaxFaceIndices (large scenes), upload the lists
+    // once, draw those points; repeat.
+    for (size_t kBegin = 0, kEnd = 0; kBegin < count; kBegin = kEnd) {
+    faceIndices.clear();
+    for (kEnd = kBegin; kEnd < count && faceIndices.size() < kMaxFaceIndices; ++kEnd) {
+      const size_t k = kEnd;
       const CapturePoint& p = points[first + k];
-      const int tx = int(k) % cols, ty = int(k) / cols;
       float* pd = &pointData[k * 4];
       pd[0] = p.normal.x; pd[1] = p.normal.y; pd[2] = p.normal.z;
       pd[3] = p.fullSphere ? 1.0f : 0.0f;
-      if (m.indexCount == 0) continue;
+      pointPlans[k] = PointPlan{};
+      if (m.indexCount == 0 && !m.setup.clearPerFace) continue;
+      pointPlans[k].planned = true;
       // The eye moves along the normal as the Embree rays' origins do.
       const glm::vec3 eye = p.position + p.normal * options.normalOffset;
       float farDist = 0.0f;
@@ -691,10 +729,15 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         farDist = std::max(farDist, glm::length(corner - eye));
       }
       farDist = farDist * 1.01f + 1e-3f;
-      glUniform3f(uEye, eye.x, eye.y, eye.z);
-      glUniform1f(uInvFar, 1.0f / farDist);
+      PointPlan& pp = pointPlans[k];
+      pp.eye = eye;
+      pp.invFar = 1.0f / farDist;
       // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
-      const float za = (farDist + nearPlane) / (farDist - nearPlane), zb = -2.0f * farDist * nearPlane / (farDist - nearPlane);
+      pp.za = (farDist + nearPlane) / (farDist - nearPlane);
+      pp.zb = -2.0f * farDist * nearPlane / (farDist - nearPlane);
+      FacePlan* plan = pp.plan;
+      // Per face: is it drawn, its scissor, and (culling) the triangles that can cover one of its
+      // kept texels.
       for (int f = 0; f < 6; ++f) {
         const FaceAxes& ax = axes[f];
         if (!p.fullSphere) {
@@ -706,6 +749,101 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
           }
           if (!any) continue;
         }
+        FacePlan& fp = plan[f];
+        // Scissor to the texels the reduction keeps: on a hemisphere point's face, those whose
+        // centre is above the surface lie in the half-plane n·A + s·n·U + t·n·V > 0 of face
+        // coordinates; the scissor is the bounding box of the face square clipped to it, one
+        // texel wider each side. The texels outside are never read (the reduction drops them).
+        int i0 = 0, i1 = n - 1, j0 = 0, j1 = n - 1;
+        if (!p.fullSphere && m.setup.cullClusters) {
+          const float c0 = glm::dot(ax.a, p.normal), cs = glm::dot(ax.u, p.normal), ct = glm::dot(ax.v, p.normal);
+          const glm::vec2 sq[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+          glm::vec2 lo(2.0f), hi(-2.0f);
+          for (int c = 0; c < 4; ++c) {
+            const glm::vec2 a0 = sq[c], a1 = sq[(c + 1) % 4];
+            const float f0 = c0 + cs * a0.x + ct * a0.y, f1 = c0 + cs * a1.x + ct * a1.y;
+            if (f0 >= 0.0f) { lo = glm::min(lo, a0); hi = glm::max(hi, a0); }
+            if ((f0 < 0.0f) != (f1 < 0.0f)) {
+              const glm::vec2 x = a0 + (a1 - a0) * (f0 / (f0 - f1));
+              lo = glm::min(lo, x);
+              hi = glm::max(hi, x);
+            }
+          }
+          const float h = 2.0f / float(n);
+          i0 = std::max(0, int(std::floor((lo.x + 1.0f) / h)) - 1);
+          i1 = std::min(n - 1, int(std::ceil((hi.x + 1.0f) / h)) + 1);
+          j0 = std::max(0, int(std::floor((lo.y + 1.0f) / h)) - 1);
+          j1 = std::min(n - 1, int(std::ceil((hi.y + 1.0f) / h)) + 1);
+          if (i1 < i0 || j1 < j0) continue;
+        }
+        fp.drawn = true;
+        fp.i0 = i0; fp.i1 = i1; fp.j0 = j0; fp.j1 = j1;
+        fp.first = faceIndices.size();
+        if (!m.setup.cullClusters) {
+          fp.first = 0;
+          fp.count = size_t(drawnIndices);
+          continue;
+        }
+        // Only the triangles that can cover a texel of this face: a cluster whose bounds lie wholly
+        // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A, with a
+        // margin) or (a hemisphere point) on or below the plane through the eye normal to n, whose
+        // texels the reduction drops, is skipped; in the others, so is each triangle whose three
+        // vertices lie outside one same side plane, behind the eye, or below that plane. The rest
+        // keep their order: the same pixels as drawing everything (tested).
+        const glm::vec3 planes[5] = {ax.a - ax.u, ax.a + ax.u, ax.a - ax.v, ax.a + ax.v, p.normal};
+        const int planeCount = p.fullSphere ? 4 : 5;
+        auto code = [&](uint32_t vi) {
+          const float* q = m.vertices[vi].position;
+          const glm::vec3 r = glm::vec3(q[0], q[1], q[2]) - eye;
+          const float margin = -1e-4f * (glm::length(r) + 1e-3f);
+          unsigned bits = 0;
+          for (int pl = 0; pl < 4; ++pl)
+            if (glm::dot(r, planes[pl]) < margin) bits |= 1u << pl;
+          if (planeCount == 5 && glm::dot(r, p.normal) < 0.0f) bits |= 16u;
+          if (glm::dot(r, ax.a) < 0.0f) bits |= 32u;
+          return bits;
+        };
+        for (const Impl::Cluster& c : m.clusters) {
+          if (c.first >= drawnIndices) break;  // an occlusionOnly capture: the shape lights do not occlude
+          const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
+          bool outside = false;
+          for (int q = 0; q < planeCount && !outside; ++q) {
+            const glm::vec3& pl = planes[q];
+            // The box corner furthest along the plane's normal.
+            const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);
+            outside = glm::dot(far, pl) < (q == 4 ? 0.0f : -1e-4f * (glm::length(far) + 1e-3f));
+          }
+          if (outside) continue;
+          for (GLsizei t = c.first; t < c.first + c.count; t += 3) {
+            const uint32_t a = m.indices[size_t(t)], b = m.indices[size_t(t) + 1], cc = m.indices[size_t(t) + 2];
+            if ((code(a) & code(b) & code(cc)) != 0) continue;
+            faceIndices.insert(faceIndices.end(), {a, b, cc});
+          }
+        }
+        fp.count = faceIndices.size() - fp.first;
+      }
+    }
+    // All the batch's face lists in one upload, then the draws.
+    if (!faceIndices.empty())
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(faceIndices.size() * sizeof(uint32_t)), faceIndices.data(), GL_STREAM_DRAW);
+    for (size_t k = kBegin; k < kEnd; ++k) {
+      const PointPlan& pp = pointPlans[k];
+      if (!pp.planned) continue;
+      const int tx = int(k) % cols, ty = int(k) / cols;
+      glUniform3f(uEye, pp.eye.x, pp.eye.y, pp.eye.z);
+      glUniform1f(uInvFar, pp.invFar);
+      const float za = pp.za, zb = pp.zb;
+      for (int f = 0; f < 6; ++f) {
+        const FacePlan& fp = pp.plan[f];
+        if (!fp.drawn) continue;
+        const FaceAxes& ax = axes[f];
+        glViewport(tx * n, (ty * 6 + f) * n, n, n);
+        if (scissor) {
+          glScissor(tx * n + fp.i0, (ty * 6 + f) * n + fp.j0, fp.i1 - fp.i0 + 1, fp.j1 - fp.j0 + 1);
+          // Every texel the reduction reads lies inside the scissor: clear just that.
+          if (m.setup.clearPerFace) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        }
+        if (fp.count == 0) continue;
         glm::mat4 clip(0.0f);  // column-major: clip[col][row]
         for (int c = 0; c < 3; ++c) {
           clip[c][0] = ax.u[c];
@@ -716,68 +854,9 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         clip[3][2] = zb;
         glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
         glUniform1i(uFront, frontIsCcw[f]);
-        glViewport(tx * n, (ty * 6 + f) * n, n, n);
-        if (m.setup.cullClusters) {
-          // Scissor to the texels the reduction keeps: on a hemisphere point's face, those whose
-          // centre is above the surface lie in the half-plane n·A + s·n·U + t·n·V > 0 of face
-          // coordinates; the scissor is the bounding box of the face square clipped to it, one
-          // texel wider each side. The texels outside keep the clear and are dropped anyway.
-          int i0 = 0, i1 = n - 1, j0 = 0, j1 = n - 1;
-          if (!p.fullSphere) {
-            const float c0 = glm::dot(ax.a, p.normal), cs = glm::dot(ax.u, p.normal), ct = glm::dot(ax.v, p.normal);
-            const glm::vec2 sq[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-            glm::vec2 lo(2.0f), hi(-2.0f);
-            for (int c = 0; c < 4; ++c) {
-              const glm::vec2 a0 = sq[c], a1 = sq[(c + 1) % 4];
-              const float f0 = c0 + cs * a0.x + ct * a0.y, f1 = c0 + cs * a1.x + ct * a1.y;
-              if (f0 >= 0.0f) { lo = glm::min(lo, a0); hi = glm::max(hi, a0); }
-              if ((f0 < 0.0f) != (f1 < 0.0f)) {
-                const glm::vec2 x = a0 + (a1 - a0) * (f0 / (f0 - f1));
-                lo = glm::min(lo, x);
-                hi = glm::max(hi, x);
-              }
-            }
-            const float h = 2.0f / float(n);
-            i0 = std::max(0, int(std::floor((lo.x + 1.0f) / h)) - 1);
-            i1 = std::min(n - 1, int(std::ceil((hi.x + 1.0f) / h)) + 1);
-            j0 = std::max(0, int(std::floor((lo.y + 1.0f) / h)) - 1);
-            j1 = std::min(n - 1, int(std::ceil((hi.y + 1.0f) / h)) + 1);
-            if (i1 < i0 || j1 < j0) continue;
-          }
-          glScissor(tx * n + i0, (ty * 6 + f) * n + j0, i1 - i0 + 1, j1 - j0 + 1);
-        }
-        // Only the clusters that can cover a texel of this face: a cluster whose bounds lie wholly
-        // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A), or (a
-        // hemisphere point) wholly on or below the plane through the eye normal to n, whose texels
-        // the reduction drops, is skipped. Culled triangles draw no fragment of this face, and the
-        // rest keep their order: the same pixels as drawing everything. Consecutive visible
-        // clusters are drawn as one range.
-        const glm::vec3 planes[5] = {ax.a - ax.u, ax.a + ax.u, ax.a - ax.v, ax.a + ax.v, p.normal};
-        const int planeCount = p.fullSphere ? 4 : 5;
-        GLsizei runFirst = 0, runCount = 0;
-        for (const Impl::Cluster& c : m.clusters) {
-          if (options.occlusionOnly && c.first >= m.meshIndexCount) break;  // shape lights do not occlude there
-          const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
-          bool outside = false;
-          for (int q = 0; m.setup.cullClusters && q < planeCount && !outside; ++q) {
-            const glm::vec3& pl = planes[q];
-            // The box corner furthest along the plane's normal.
-            const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);
-            outside = glm::dot(far, pl) < (q == 4 ? 0.0f : -1e-4f * (glm::length(far) + 1e-3f));
-          }
-          if (outside) continue;
-          if (runCount > 0 && runFirst + runCount == c.first) {
-            runCount += c.count;
-            continue;
-          }
-          if (runCount > 0)
-            glDrawElements(GL_TRIANGLES, runCount, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(runFirst) * sizeof(uint32_t)));
-          runFirst = c.first;
-          runCount = c.count;
-        }
-        if (runCount > 0)
-          glDrawElements(GL_TRIANGLES, runCount, GL_UNSIGNED_INT, reinterpret_cast<void*>(size_t(runFirst) * sizeof(uint32_t)));
+        glDrawElements(GL_TRIANGLES, GLsizei(fp.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(fp.first * sizeof(uint32_t)));
       }
+    }
     }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
@@ -800,6 +879,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     bindUnit(*m.project, "u_points", pointsTex.get());
     bindUnit(*m.project, "u_sky", m.skyTex.get());
     glUniform1i(m.project->uniform("u_n"), n);
+    glUniform1i(m.project->uniform("u_fromSolidAngle"), m.setup.projectFromSolidAngle ? 1 : 0);
     glUniform1i(m.project->uniform("u_skyImage"), m.skyImage ? 1 : 0);
     glUniform3f(m.project->uniform("u_skyColor"), m.skyColor.x, m.skyColor.y, m.skyColor.z);
     glUniform1f(m.project->uniform("u_skyScale"), m.skyScale);

@@ -87,14 +87,26 @@ struct GlCaptureSetup {
   // t = 0). Depth is the linear distance (gl_FragDepth = |p − eye| / far), so this does not
   // cost depth precision; it only drops what is closer than 1 % of the offset.
   float nearFraction = 0.01f;
-  // Per face, skip the clusters of 32 consecutive triangles that lie wholly outside its frustum or
-  // below a hemisphere point's surface (the same pixels either way; tested).
+  // Per face, draw only the triangles that can cover one of its kept texels: skip those wholly
+  // outside its frustum, behind the eye or below a hemisphere point's surface, and scissor the face
+  // to the texels above the horizon (the same pixels either way; tested). (The name is from the
+  // first version, which culled clusters of 32 consecutive triangles.)
   bool cullClusters = true;
   // Segments around a sphere shape light's equator (rings: half as many). The tessellation's
   // vertices lie slightly outside the sphere so that its silhouette's area equals the disc's
   // (gl_capture.cpp); the ray-traced sphere and this mesh then disagree only on texels whose
   // centre lies within ≈ r·π²/(2·segments²) of the silhouette.
   int sphereSegments = 64;
+  // Speed switches (docs/performance.md "GL raster capture" measures each):
+  // clear each face's scissored rectangle before its draws instead of the whole atlas (the other
+  // texels are never read: the reduction drops them, and a tile without a point is skipped);
+  bool clearPerFace = true;
+  // the projection fetches one texel (centre direction, solid angle) per cube texel and forms the
+  // four weights Y_i × solid angle itself, instead of fetching the weights and the centre;
+  bool projectFromSolidAngle = true;
+  // an RGBA16F atlas instead of RGBA32F (half the bytes written and read; radiance rounded to
+  // 11 significant bits and limited to 65504).
+  bool halfFloatAtlas = false;
   bool debugContext = false;
 };
 

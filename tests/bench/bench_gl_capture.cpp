@@ -6,6 +6,8 @@
 // RMSE of GL against Embree. Then the GL time per point projected to lightmapper.h's job (255,779
 // gazebo texels at hemicube 64, every texel captured: its 131–138 s row without interpolation).
 // Run: build/bin/bench_gl_capture [--points 2000] [--reps 3] [--res 16,32,64] [--batch 512 (points per atlas)]
+//      [--embree 0 (GL rows only, no RMSE: for profiling)]
+//      [--clear-per-face 0|1] [--from-solid-angle 0|1] [--half 0|1] [--cull 0|1]: GlCaptureSetup's switches
 // llvmpipe's thread count is LP_NUM_THREADS (default: the cores); the Embree rows use 2 threads.
 #include <algorithm>
 #include <chrono>
@@ -45,9 +47,15 @@ int main(int argc, char** argv) {
   int reps = 3;
   std::vector<int> resolutions = {16, 32, 64};
   GlCaptureSetup setup;
+  bool withEmbree = true;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--points") count = size_t(std::atol(argv[i + 1]));
+    else if (a == "--embree") withEmbree = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--clear-per-face") setup.clearPerFace = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--from-solid-angle") setup.projectFromSolidAngle = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--half") setup.halfFloatAtlas = std::atoi(argv[i + 1]) != 0;
+    else if (a == "--cull") setup.cullClusters = std::atoi(argv[i + 1]) != 0;
     else if (a == "--batch") setup.maxPointsPerBatch = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--reps") reps = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--res") {
@@ -83,7 +91,7 @@ int main(int argc, char** argv) {
     o.cubeResolution = n;
     o.threads = 2;
     CaptureResult ref;
-    for (int occlusion = 1; occlusion >= 0; --occlusion) {
+    for (int occlusion = 1; withEmbree && occlusion >= 0; --occlusion) {
       o.occlusionOnly = occlusion == 1;
       std::vector<double> t;
       for (int r = 0; r < reps; ++r) {
@@ -106,7 +114,7 @@ int main(int argc, char** argv) {
       g = std::move(*res);
     }
     double se = 0.0;
-    for (size_t i = 0; i < pts.size(); ++i) {
+    for (size_t i = 0; withEmbree && i < pts.size(); ++i) {
       const double d = (g.sh[i].c[0].x - ref.sh[i].c[0].x) / norm;
       se += d * d;
     }

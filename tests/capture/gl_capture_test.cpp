@@ -274,17 +274,27 @@ TEST(GlCapture, SameBytesTwice) {
   ASSERT_TRUE(gl2.setRadiance(field).ok());
   auto c = gl2.capture(pts, o);
   ASSERT_TRUE(c.ok());
+  // Clearing the whole atlas instead of each face's scissor rectangle: the reduction reads no
+  // texel outside those rectangles, so the same bytes (and b above ran over a's leftovers).
+  GlCaptureSetup wholeClear;
+  wholeClear.clearPerFace = false;
+  auto gl3 = GlCapture::create(s, wholeClear);
+  ASSERT_TRUE(gl3.ok()) << gl3.message();
+  ASSERT_TRUE((*gl3)->setRadiance(field).ok());
+  auto d = (*gl3)->capture(pts, o);
+  ASSERT_TRUE(d.ok());
   const size_t bytes = pts.size() * sizeof(glim::math::Sh1Rgb);
   EXPECT_EQ(std::memcmp(a->sh.data(), b->sh.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(a->sh.data(), c->sh.data(), bytes), 0);
+  EXPECT_EQ(std::memcmp(a->sh.data(), d->sh.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(a->backFaceFraction.data(), c->backFaceFraction.data(), pts.size() * sizeof(float)), 0);
   double sum = 0.0;
   for (const auto& sh : a->sh) sum += sh.c[0].y;
   EXPECT_GT(sum, 0.0) << "the scene is not black";
 }
 
-// Per-face cluster culling draws the same pixels as drawing everything: a field of small boxes
-// (each box's 12 triangles consecutive, so clusters are local) around emissive-and-sky points.
+// Per-face triangle culling (and the horizon scissor) draws the same pixels as drawing everything:
+// a field of small boxes around emissive-and-sky points.
 TEST(GlCapture, ClusterCullingKeepsTheSameBytes) {
   Scene s;
   const int lit = glim::test::addMaterial(s, glm::vec3(0.5f), glm::vec3(0.2f, 0.9f, 0.4f));
