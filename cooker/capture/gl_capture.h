@@ -99,8 +99,10 @@ struct GlCaptureSetup {
   int sphereSegments = 64;
   // Speed switches (docs/performance.md "GL raster capture" measures each):
   // clear each face's scissored rectangle before its draws instead of the whole atlas (the other
-  // texels are never read: the reduction drops them, and a tile without a point is skipped);
-  bool clearPerFace = true;
+  // texels are never read: the reduction drops them, and a tile without a point is skipped); off:
+  // on llvmpipe a scissored clear costs more than one clear of the whole atlas (res 16: 1.0–1.3 s
+  // against 0.8–1.0 s per 2,000 points), though it writes fewer bytes;
+  bool clearPerFace = false;
   // the projection fetches one texel (centre direction, solid angle) per cube texel and forms the
   // four weights Y_i × solid angle itself, instead of fetching the weights and the centre;
   bool projectFromSolidAngle = true;

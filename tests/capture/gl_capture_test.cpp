@@ -274,13 +274,16 @@ TEST(GlCapture, SameBytesTwice) {
   ASSERT_TRUE(gl2.setRadiance(field).ok());
   auto c = gl2.capture(pts, o);
   ASSERT_TRUE(c.ok());
-  // Clearing the whole atlas instead of each face's scissor rectangle: the reduction reads no
-  // texel outside those rectangles, so the same bytes (and b above ran over a's leftovers).
-  GlCaptureSetup wholeClear;
-  wholeClear.clearPerFace = false;
-  auto gl3 = GlCapture::create(s, wholeClear);
+  // Clearing each face's scissor rectangle instead of the whole atlas: the reduction reads no
+  // texel outside those rectangles, so the same bytes.
+  GlCaptureSetup perFace;
+  perFace.clearPerFace = true;
+  auto gl3 = GlCapture::create(s, perFace);
   ASSERT_TRUE(gl3.ok()) << gl3.message();
   ASSERT_TRUE((*gl3)->setRadiance(field).ok());
+  std::vector<CapturePoint> others = pts;  // a first call leaves other pictures in the atlas
+  for (CapturePoint& q : others) q.position += glm::vec3(0.5f, 0.0f, -0.25f);
+  ASSERT_TRUE((*gl3)->capture(others, o).ok());
   auto d = (*gl3)->capture(pts, o);
   ASSERT_TRUE(d.ok());
   const size_t bytes = pts.size() * sizeof(glim::math::Sh1Rgb);
