@@ -274,17 +274,30 @@ TEST(GlCapture, SameBytesTwice) {
   ASSERT_TRUE(gl2.setRadiance(field).ok());
   auto c = gl2.capture(pts, o);
   ASSERT_TRUE(c.ok());
+  // Clearing each face's scissor rectangle instead of the whole atlas: the reduction reads no
+  // texel outside those rectangles, so the same bytes.
+  GlCaptureSetup perFace;
+  perFace.clearPerFace = true;
+  auto gl3 = GlCapture::create(s, perFace);
+  ASSERT_TRUE(gl3.ok()) << gl3.message();
+  ASSERT_TRUE((*gl3)->setRadiance(field).ok());
+  std::vector<CapturePoint> others = pts;  // a first call leaves other pictures in the atlas
+  for (CapturePoint& q : others) q.position += glm::vec3(0.5f, 0.0f, -0.25f);
+  ASSERT_TRUE((*gl3)->capture(others, o).ok());
+  auto d = (*gl3)->capture(pts, o);
+  ASSERT_TRUE(d.ok());
   const size_t bytes = pts.size() * sizeof(glim::math::Sh1Rgb);
   EXPECT_EQ(std::memcmp(a->sh.data(), b->sh.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(a->sh.data(), c->sh.data(), bytes), 0);
+  EXPECT_EQ(std::memcmp(a->sh.data(), d->sh.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(a->backFaceFraction.data(), c->backFaceFraction.data(), pts.size() * sizeof(float)), 0);
   double sum = 0.0;
   for (const auto& sh : a->sh) sum += sh.c[0].y;
   EXPECT_GT(sum, 0.0) << "the scene is not black";
 }
 
-// Per-face cluster culling draws the same pixels as drawing everything: a field of small boxes
-// (each box's 12 triangles consecutive, so clusters are local) around emissive-and-sky points.
+// Per-face triangle culling (and the horizon scissor) draws the same pixels as drawing everything:
+// a field of small boxes around emissive-and-sky points.
 TEST(GlCapture, ClusterCullingKeepsTheSameBytes) {
   Scene s;
   const int lit = glim::test::addMaterial(s, glm::vec3(0.5f), glm::vec3(0.2f, 0.9f, 0.4f));
