@@ -9,10 +9,11 @@
 //     0 = nothing (sky), 1 = a front face, 2 = a back face.
 //  2. Project and sum rows: one fragment per tile column and atlas row loops over the row's N
 //     texels: sky radiance for alpha 0 (evaluated at the texel centre), the texel's radiance
-//     otherwise, times the four weights Y_i × solid angle (formed from a N×6N RGBA32F texture of the texel
-//     centres and CubeLayout::solidAngles, or fetched from one of CubeLayout::weights), masked to the point's hemisphere (dot(centre, normal) > 0, as the
-//     Embree capture drops those rays) unless fullSphere. Four colour targets: target c holds
-//     coefficient c's RGB; alpha of target 0 counts back-face texels, of target 1 the texels kept.
+//     otherwise, times the four weights Y_i × solid angle (formed from a N×6N RGBA32F texture of
+//     the texel centres and CubeLayout::solidAngles, or fetched from one of CubeLayout::weights),
+//     masked to the point's hemisphere (dot(centre, normal) > 0, as the Embree capture drops those
+//     rays) unless fullSphere. Four colour targets: target c holds coefficient c's RGB; alpha of
+//     target 0 counts back-face texels, of target 1 the texels kept.
 //  3. Sum N rows per face, then the 6 faces: one pixel per point in each of the four targets,
 //     read back (16 floats per point).
 // Every sum is a fixed-order loop in one fragment: the same bytes on every run of a driver.
@@ -20,8 +21,8 @@
 // Per point the CPU picks, for each face, the triangles that can cover one of its kept texels (a
 // per-vertex outcode against the face pyramid's side planes, the eye plane and the surface plane;
 // a triangle whose three codes share a bit is left out) and writes all the batch's face lists into
-// one index buffer; each face is then one draw, scissored to its kept texels, after a clear of just
-// that rectangle (GlCaptureSetup::cullClusters, clearPerFace).
+// one index buffer; each face is then one draw, scissored to its kept texels (GlCaptureSetup::
+// cullClusters). The atlas is cleared once per batch (or, clearPerFace, each face's rectangle).
 //
 // Back faces: the Embree capture reports back-face hits to its RadianceFn, and the radiosity
 // pass returns no light from the back of a single-sided material (cooker/radiosity/radiosity.cpp)
@@ -710,153 +711,153 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     // Plan points until their face lists reach kMaxFaceIndices (large scenes), upload the lists
     // once, draw those points; repeat.
     for (size_t kBegin = 0, kEnd = 0; kBegin < count; kBegin = kEnd) {
-    faceIndices.clear();
-    for (kEnd = kBegin; kEnd < count && faceIndices.size() < kMaxFaceIndices; ++kEnd) {
-      const size_t k = kEnd;
-      const CapturePoint& p = points[first + k];
-      float* pd = &pointData[k * 4];
-      pd[0] = p.normal.x; pd[1] = p.normal.y; pd[2] = p.normal.z;
-      pd[3] = p.fullSphere ? 1.0f : 0.0f;
-      pointPlans[k] = PointPlan{};
-      if (m.indexCount == 0 && !m.setup.clearPerFace) continue;
-      pointPlans[k].planned = true;
-      // The eye moves along the normal as the Embree rays' origins do.
-      const glm::vec3 eye = p.position + p.normal * options.normalOffset;
-      float farDist = 0.0f;
-      for (int c = 0; c < 8; ++c) {
-        glm::vec3 corner((c & 1) ? m.bounds.max.x : m.bounds.min.x, (c & 2) ? m.bounds.max.y : m.bounds.min.y,
-                         (c & 4) ? m.bounds.max.z : m.bounds.min.z);
-        farDist = std::max(farDist, glm::length(corner - eye));
-      }
-      farDist = farDist * 1.01f + 1e-3f;
-      PointPlan& pp = pointPlans[k];
-      pp.eye = eye;
-      pp.invFar = 1.0f / farDist;
-      // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
-      pp.za = (farDist + nearPlane) / (farDist - nearPlane);
-      pp.zb = -2.0f * farDist * nearPlane / (farDist - nearPlane);
-      FacePlan* plan = pp.plan;
-      // Per face: is it drawn, its scissor, and (culling) the triangles that can cover one of its
-      // kept texels.
-      for (int f = 0; f < 6; ++f) {
-        const FaceAxes& ax = axes[f];
-        if (!p.fullSphere) {
-          // A face whose four corners lie on or below the surface holds no texel above it.
-          bool any = false;
-          for (int c = 0; c < 4 && !any; ++c) {
-            const glm::vec3 d = ax.a + ax.u * ((c & 1) ? 1.0f : -1.0f) + ax.v * ((c & 2) ? 1.0f : -1.0f);
-            any = glm::dot(d, p.normal) > 0.0f;
-          }
-          if (!any) continue;
+      faceIndices.clear();
+      for (kEnd = kBegin; kEnd < count && faceIndices.size() < kMaxFaceIndices; ++kEnd) {
+        const size_t k = kEnd;
+        const CapturePoint& p = points[first + k];
+        float* pd = &pointData[k * 4];
+        pd[0] = p.normal.x; pd[1] = p.normal.y; pd[2] = p.normal.z;
+        pd[3] = p.fullSphere ? 1.0f : 0.0f;
+        pointPlans[k] = PointPlan{};
+        if (m.indexCount == 0 && !m.setup.clearPerFace) continue;
+        pointPlans[k].planned = true;
+        // The eye moves along the normal as the Embree rays' origins do.
+        const glm::vec3 eye = p.position + p.normal * options.normalOffset;
+        float farDist = 0.0f;
+        for (int c = 0; c < 8; ++c) {
+          glm::vec3 corner((c & 1) ? m.bounds.max.x : m.bounds.min.x, (c & 2) ? m.bounds.max.y : m.bounds.min.y,
+                           (c & 4) ? m.bounds.max.z : m.bounds.min.z);
+          farDist = std::max(farDist, glm::length(corner - eye));
         }
-        FacePlan& fp = plan[f];
-        // Scissor to the texels the reduction keeps: on a hemisphere point's face, those whose
-        // centre is above the surface lie in the half-plane n·A + s·n·U + t·n·V > 0 of face
-        // coordinates; the scissor is the bounding box of the face square clipped to it, one
-        // texel wider each side. The texels outside are never read (the reduction drops them).
-        int i0 = 0, i1 = n - 1, j0 = 0, j1 = n - 1;
-        if (!p.fullSphere && m.setup.cullClusters) {
-          const float c0 = glm::dot(ax.a, p.normal), cs = glm::dot(ax.u, p.normal), ct = glm::dot(ax.v, p.normal);
-          const glm::vec2 sq[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-          glm::vec2 lo(2.0f), hi(-2.0f);
-          for (int c = 0; c < 4; ++c) {
-            const glm::vec2 a0 = sq[c], a1 = sq[(c + 1) % 4];
-            const float f0 = c0 + cs * a0.x + ct * a0.y, f1 = c0 + cs * a1.x + ct * a1.y;
-            if (f0 >= 0.0f) { lo = glm::min(lo, a0); hi = glm::max(hi, a0); }
-            if ((f0 < 0.0f) != (f1 < 0.0f)) {
-              const glm::vec2 x = a0 + (a1 - a0) * (f0 / (f0 - f1));
-              lo = glm::min(lo, x);
-              hi = glm::max(hi, x);
+        farDist = farDist * 1.01f + 1e-3f;
+        PointPlan& pp = pointPlans[k];
+        pp.eye = eye;
+        pp.invFar = 1.0f / farDist;
+        // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
+        pp.za = (farDist + nearPlane) / (farDist - nearPlane);
+        pp.zb = -2.0f * farDist * nearPlane / (farDist - nearPlane);
+        FacePlan* plan = pp.plan;
+        // Per face: is it drawn, its scissor, and (culling) the triangles that can cover one of its
+        // kept texels.
+        for (int f = 0; f < 6; ++f) {
+          const FaceAxes& ax = axes[f];
+          if (!p.fullSphere) {
+            // A face whose four corners lie on or below the surface holds no texel above it.
+            bool any = false;
+            for (int c = 0; c < 4 && !any; ++c) {
+              const glm::vec3 d = ax.a + ax.u * ((c & 1) ? 1.0f : -1.0f) + ax.v * ((c & 2) ? 1.0f : -1.0f);
+              any = glm::dot(d, p.normal) > 0.0f;
+            }
+            if (!any) continue;
+          }
+          FacePlan& fp = plan[f];
+          // Scissor to the texels the reduction keeps: on a hemisphere point's face, those whose
+          // centre is above the surface lie in the half-plane n·A + s·n·U + t·n·V > 0 of face
+          // coordinates; the scissor is the bounding box of the face square clipped to it, one
+          // texel wider each side. The texels outside are never read (the reduction drops them).
+          int i0 = 0, i1 = n - 1, j0 = 0, j1 = n - 1;
+          if (!p.fullSphere && m.setup.cullClusters) {
+            const float c0 = glm::dot(ax.a, p.normal), cs = glm::dot(ax.u, p.normal), ct = glm::dot(ax.v, p.normal);
+            const glm::vec2 sq[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+            glm::vec2 lo(2.0f), hi(-2.0f);
+            for (int c = 0; c < 4; ++c) {
+              const glm::vec2 a0 = sq[c], a1 = sq[(c + 1) % 4];
+              const float f0 = c0 + cs * a0.x + ct * a0.y, f1 = c0 + cs * a1.x + ct * a1.y;
+              if (f0 >= 0.0f) { lo = glm::min(lo, a0); hi = glm::max(hi, a0); }
+              if ((f0 < 0.0f) != (f1 < 0.0f)) {
+                const glm::vec2 x = a0 + (a1 - a0) * (f0 / (f0 - f1));
+                lo = glm::min(lo, x);
+                hi = glm::max(hi, x);
+              }
+            }
+            const float h = 2.0f / float(n);
+            i0 = std::max(0, int(std::floor((lo.x + 1.0f) / h)) - 1);
+            i1 = std::min(n - 1, int(std::ceil((hi.x + 1.0f) / h)) + 1);
+            j0 = std::max(0, int(std::floor((lo.y + 1.0f) / h)) - 1);
+            j1 = std::min(n - 1, int(std::ceil((hi.y + 1.0f) / h)) + 1);
+            if (i1 < i0 || j1 < j0) continue;
+          }
+          fp.drawn = true;
+          fp.i0 = i0; fp.i1 = i1; fp.j0 = j0; fp.j1 = j1;
+          fp.first = faceIndices.size();
+          if (!m.setup.cullClusters) {
+            fp.first = 0;
+            fp.count = size_t(drawnIndices);
+            continue;
+          }
+          // Only the triangles that can cover a texel of this face: a cluster whose bounds lie wholly
+          // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A, with a
+          // margin) or (a hemisphere point) on or below the plane through the eye normal to n, whose
+          // texels the reduction drops, is skipped; in the others, so is each triangle whose three
+          // vertices lie outside one same side plane, behind the eye, or below that plane. The rest
+          // keep their order: the same pixels as drawing everything (tested).
+          const glm::vec3 planes[5] = {ax.a - ax.u, ax.a + ax.u, ax.a - ax.v, ax.a + ax.v, p.normal};
+          const int planeCount = p.fullSphere ? 4 : 5;
+          auto code = [&](uint32_t vi) {
+            const float* q = m.vertices[vi].position;
+            const glm::vec3 r = glm::vec3(q[0], q[1], q[2]) - eye;
+            const float margin = -1e-4f * (glm::length(r) + 1e-3f);
+            unsigned bits = 0;
+            for (int pl = 0; pl < 4; ++pl)
+              if (glm::dot(r, planes[pl]) < margin) bits |= 1u << pl;
+            if (planeCount == 5 && glm::dot(r, p.normal) < 0.0f) bits |= 16u;
+            if (glm::dot(r, ax.a) < 0.0f) bits |= 32u;
+            return bits;
+          };
+          for (const Impl::Cluster& c : m.clusters) {
+            if (c.first >= drawnIndices) break;  // an occlusionOnly capture: the shape lights do not occlude
+            const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
+            bool outside = false;
+            for (int q = 0; q < planeCount && !outside; ++q) {
+              const glm::vec3& pl = planes[q];
+              // The box corner furthest along the plane's normal.
+              const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);
+              outside = glm::dot(far, pl) < (q == 4 ? 0.0f : -1e-4f * (glm::length(far) + 1e-3f));
+            }
+            if (outside) continue;
+            for (GLsizei t = c.first; t < c.first + c.count; t += 3) {
+              const uint32_t a = m.indices[size_t(t)], b = m.indices[size_t(t) + 1], cc = m.indices[size_t(t) + 2];
+              if ((code(a) & code(b) & code(cc)) != 0) continue;
+              faceIndices.insert(faceIndices.end(), {a, b, cc});
             }
           }
-          const float h = 2.0f / float(n);
-          i0 = std::max(0, int(std::floor((lo.x + 1.0f) / h)) - 1);
-          i1 = std::min(n - 1, int(std::ceil((hi.x + 1.0f) / h)) + 1);
-          j0 = std::max(0, int(std::floor((lo.y + 1.0f) / h)) - 1);
-          j1 = std::min(n - 1, int(std::ceil((hi.y + 1.0f) / h)) + 1);
-          if (i1 < i0 || j1 < j0) continue;
+          fp.count = faceIndices.size() - fp.first;
         }
-        fp.drawn = true;
-        fp.i0 = i0; fp.i1 = i1; fp.j0 = j0; fp.j1 = j1;
-        fp.first = faceIndices.size();
-        if (!m.setup.cullClusters) {
-          fp.first = 0;
-          fp.count = size_t(drawnIndices);
-          continue;
-        }
-        // Only the triangles that can cover a texel of this face: a cluster whose bounds lie wholly
-        // outside one of the face pyramid's four side planes (|v·U| ≤ v·A, |v·V| ≤ v·A, with a
-        // margin) or (a hemisphere point) on or below the plane through the eye normal to n, whose
-        // texels the reduction drops, is skipped; in the others, so is each triangle whose three
-        // vertices lie outside one same side plane, behind the eye, or below that plane. The rest
-        // keep their order: the same pixels as drawing everything (tested).
-        const glm::vec3 planes[5] = {ax.a - ax.u, ax.a + ax.u, ax.a - ax.v, ax.a + ax.v, p.normal};
-        const int planeCount = p.fullSphere ? 4 : 5;
-        auto code = [&](uint32_t vi) {
-          const float* q = m.vertices[vi].position;
-          const glm::vec3 r = glm::vec3(q[0], q[1], q[2]) - eye;
-          const float margin = -1e-4f * (glm::length(r) + 1e-3f);
-          unsigned bits = 0;
-          for (int pl = 0; pl < 4; ++pl)
-            if (glm::dot(r, planes[pl]) < margin) bits |= 1u << pl;
-          if (planeCount == 5 && glm::dot(r, p.normal) < 0.0f) bits |= 16u;
-          if (glm::dot(r, ax.a) < 0.0f) bits |= 32u;
-          return bits;
-        };
-        for (const Impl::Cluster& c : m.clusters) {
-          if (c.first >= drawnIndices) break;  // an occlusionOnly capture: the shape lights do not occlude
-          const glm::vec3 lo = c.lo - eye, hi = c.hi - eye;
-          bool outside = false;
-          for (int q = 0; q < planeCount && !outside; ++q) {
-            const glm::vec3& pl = planes[q];
-            // The box corner furthest along the plane's normal.
-            const glm::vec3 far(pl.x > 0.0f ? hi.x : lo.x, pl.y > 0.0f ? hi.y : lo.y, pl.z > 0.0f ? hi.z : lo.z);
-            outside = glm::dot(far, pl) < (q == 4 ? 0.0f : -1e-4f * (glm::length(far) + 1e-3f));
-          }
-          if (outside) continue;
-          for (GLsizei t = c.first; t < c.first + c.count; t += 3) {
-            const uint32_t a = m.indices[size_t(t)], b = m.indices[size_t(t) + 1], cc = m.indices[size_t(t) + 2];
-            if ((code(a) & code(b) & code(cc)) != 0) continue;
-            faceIndices.insert(faceIndices.end(), {a, b, cc});
-          }
-        }
-        fp.count = faceIndices.size() - fp.first;
       }
-    }
-    // All the batch's face lists in one upload, then the draws.
-    if (!faceIndices.empty())
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(faceIndices.size() * sizeof(uint32_t)), faceIndices.data(), GL_STREAM_DRAW);
-    for (size_t k = kBegin; k < kEnd; ++k) {
-      const PointPlan& pp = pointPlans[k];
-      if (!pp.planned) continue;
-      const int tx = int(k) % cols, ty = int(k) / cols;
-      glUniform3f(uEye, pp.eye.x, pp.eye.y, pp.eye.z);
-      glUniform1f(uInvFar, pp.invFar);
-      const float za = pp.za, zb = pp.zb;
-      for (int f = 0; f < 6; ++f) {
-        const FacePlan& fp = pp.plan[f];
-        if (!fp.drawn) continue;
-        const FaceAxes& ax = axes[f];
-        glViewport(tx * n, (ty * 6 + f) * n, n, n);
-        if (scissor) {
-          glScissor(tx * n + fp.i0, (ty * 6 + f) * n + fp.j0, fp.i1 - fp.i0 + 1, fp.j1 - fp.j0 + 1);
-          // Every texel the reduction reads lies inside the scissor: clear just that.
-          if (m.setup.clearPerFace) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      // All the batch's face lists in one upload, then the draws.
+      if (!faceIndices.empty())
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(faceIndices.size() * sizeof(uint32_t)), faceIndices.data(), GL_STREAM_DRAW);
+      for (size_t k = kBegin; k < kEnd; ++k) {
+        const PointPlan& pp = pointPlans[k];
+        if (!pp.planned) continue;
+        const int tx = int(k) % cols, ty = int(k) / cols;
+        glUniform3f(uEye, pp.eye.x, pp.eye.y, pp.eye.z);
+        glUniform1f(uInvFar, pp.invFar);
+        const float za = pp.za, zb = pp.zb;
+        for (int f = 0; f < 6; ++f) {
+          const FacePlan& fp = pp.plan[f];
+          if (!fp.drawn) continue;
+          const FaceAxes& ax = axes[f];
+          glViewport(tx * n, (ty * 6 + f) * n, n, n);
+          if (scissor) {
+            glScissor(tx * n + fp.i0, (ty * 6 + f) * n + fp.j0, fp.i1 - fp.i0 + 1, fp.j1 - fp.j0 + 1);
+            // Every texel the reduction reads lies inside the scissor: clear just that.
+            if (m.setup.clearPerFace) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+          }
+          if (fp.count == 0) continue;
+          glm::mat4 clip(0.0f);  // column-major: clip[col][row]
+          for (int c = 0; c < 3; ++c) {
+            clip[c][0] = ax.u[c];
+            clip[c][1] = ax.v[c];
+            clip[c][2] = za * ax.a[c];
+            clip[c][3] = ax.a[c];
+          }
+          clip[3][2] = zb;
+          glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
+          glUniform1i(uFront, frontIsCcw[f]);
+          glDrawElements(GL_TRIANGLES, GLsizei(fp.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(fp.first * sizeof(uint32_t)));
         }
-        if (fp.count == 0) continue;
-        glm::mat4 clip(0.0f);  // column-major: clip[col][row]
-        for (int c = 0; c < 3; ++c) {
-          clip[c][0] = ax.u[c];
-          clip[c][1] = ax.v[c];
-          clip[c][2] = za * ax.a[c];
-          clip[c][3] = ax.a[c];
-        }
-        clip[3][2] = zb;
-        glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
-        glUniform1i(uFront, frontIsCcw[f]);
-        glDrawElements(GL_TRIANGLES, GLsizei(fp.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(fp.first * sizeof(uint32_t)));
       }
-    }
     }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
