@@ -7,9 +7,10 @@
 // 12 SH values and two counts), never a face.
 //
 // What a surface sends back is data the GPU reads, not the CPU callback of RadianceCapture
-// (a RadianceFn cannot run in a shader): a GlRadianceScene, below — the previous pass's
-// outgoing radiance as lightmap pages, emissive colour per material, a sky. So GlCapture is
-// not a RadianceCapture yet; the bake does not select it (issue 17 item 2, first step).
+// (a RadianceFn cannot run in a shader): a GlRadianceScene (surface_radiance.h) — the previous
+// pass's outgoing radiance as lightmap pages and per vertex, emissive colour per material, shape
+// lights, a sky. GlRadianceCapture (gl_radiance_capture.h) puts it behind RadianceCapture for the
+// bake's `--capture gl`.
 //
 // Needs a GL 3.3 core context (Api::GL3: RGBA32F render targets, several colour attachments,
 // texelFetch); it makes its own headless context (platform/context.h) and refuses clearly where
