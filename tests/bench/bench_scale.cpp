@@ -5,11 +5,21 @@
 // texel, peak memory and memory per texel, and each row's time per texel against N = 1's.
 //
 // build/bin/bench_scale [--n 1,2,4,8] [--quality draft|default|high] [--texels-per-meter 64]
-//                       [--threads 2] [--pitch M] [--modes instanced,flat] [--verbose]
+//                       [--threads 2] [--pitch M] [--modes instanced,flat] [--bounces N|auto] [--verbose]
 //
 // modes: "instanced" bakes with --instancing on (the repeated mesh is one Embree sub-scene
 // referenced by every instance); "flat" with --instancing off (every instance's triangles copied
 // into one world-space scene, the bake before instancing).
+//
+// --bounces N fixes the pass count (default auto, as the bake's): with a fixed count the time
+// per ray is compared over the same passes, apart from the growth in passes as the grid closes in.
+//
+// --census (instead of bakes) traces, from 4,000 points on the gazebo nearest the grid's centre,
+// 972 hemisphere rays each (the later passes' count at draft) and prints for every N and mode the
+// share of rays that hit geometry and the CPU ns per ray of closest-hit rays (with a constant
+// radiance at hits: traversal and the capture's own work, no shading) and of occlusion rays
+// (pass 1's sky rays): what a ray costs as the neighbours close in, apart from the shading and the
+// pass count.
 //
 // --verbose prints each bake's passes (rays, captured and interpolated texels) on stderr.
 //
@@ -37,9 +47,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <atomic>
+
 #include "cooker/bake/bake_level.h"
+#include "cooker/capture/embree_capture.h"
 #include "cooker/import/import.h"
 #include "cooker/plan/lightmap_policy.h"
+#include "tests/support/surface_points.h"
 
 namespace {
 
@@ -72,7 +86,8 @@ double cpuSeconds() {
 int usage(const char* why) {
   std::fprintf(stderr,
                "bench_scale: %s\nusage: bench_scale [--n 1,2,4,8] [--quality draft|default|high] "
-               "[--texels-per-meter T] [--threads T] [--pitch M] [--modes instanced,flat] [--verbose]\n",
+               "[--texels-per-meter T] [--threads T] [--pitch M] [--modes instanced,flat] [--bounces N|auto] "
+               "[--verbose]\n",
                why);
   return 1;
 }
@@ -82,10 +97,13 @@ struct Config {
   float texelsPerMeter = 64.0f;
   int threads = 2;
   float pitch = 0.0f;  // metres between instance origins; 0 = 1.5 × the gazebo's footprint
+  int bounces = -1;    // -1 = auto
 };
 
 // One bake of the N × N grid; prints "row KEY=VALUE ..." on stdout.
-int runChild(const Config& cfg, int n, bool instancing, bool verbose) {
+int runCensus(const Scene& scene, int n, bool instancing, int threads);
+
+int runChild(const Config& cfg, int n, bool instancing, bool verbose, bool census) {
   const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
   auto imported = importScene(path);
   if (!imported) {
@@ -119,11 +137,14 @@ int runChild(const Config& cfg, int n, bool instancing, bool verbose) {
   for (const Instance& inst : scene.instances)
     for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives) triangles += p.triangleCount();
 
+  if (census) return runCensus(scene, n, instancing, cfg.threads);
+
   BakeOptions options;
   options.quality = cfg.quality;
   options.texelsPerMeter = cfg.texelsPerMeter;
   options.threads = cfg.threads;
   options.instancing = instancing;
+  options.bounces = cfg.bounces;
   auto prepared = prepareLightmaps(scene, options);
   if (!prepared) {
     std::fprintf(stderr, "bench_scale: %s\n", prepared.message().c_str());
@@ -160,6 +181,50 @@ int runChild(const Config& cfg, int n, bool instancing, bool verbose) {
   return 0;
 }
 
+// --census: rays from the centre gazebo into the grid (see the header).
+int runCensus(const Scene& scene, int n, bool instancing, int threads) {
+  const size_t centre = size_t(n / 2) * size_t(n) + size_t(n / 2);
+  const Instance& inst = scene.instances[centre];
+  std::vector<CapturePoint> points;
+  for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives)
+    for (CapturePoint c : glim::test::surfacePoints(p, 4000)) {
+      c.position = glm::vec3(inst.transform * glm::vec4(c.position, 1.0f));
+      c.normal = glm::normalize(glm::mat3(inst.transform) * c.normal);
+      points.push_back(c);
+    }
+  EmbreeSceneOptions eo;
+  eo.instancing = instancing;
+  auto capture = makeEmbreeCapture(scene, eo);
+  if (!capture) {
+    std::fprintf(stderr, "bench_scale: %s\n", capture.message().c_str());
+    return 2;
+  }
+  CaptureOptions co;
+  co.sampler = CaptureSampler::Hemisphere;
+  co.hemisphereSamples = 3 * 18 * 18;
+  co.threads = threads;
+  std::atomic<uint64_t> hits{0}, all{0};
+  const RadianceFn count = [&](const SurfaceHit& h, const glm::vec3&) {
+    ++all;
+    if (h.kind != SurfaceHit::Kind::Miss) ++hits;
+    return glm::vec3(1.0f);
+  };
+  (*capture)->capture(points, count, co);
+  const RadianceFn constant = [](const SurfaceHit&, const glm::vec3&) { return glm::vec3(1.0f); };
+  double t0 = cpuSeconds();
+  const CaptureResult closest = (*capture)->capture(points, constant, co);
+  const double closestS = cpuSeconds() - t0;
+  co.occlusionOnly = true;
+  t0 = cpuSeconds();
+  const CaptureResult occl = (*capture)->capture(points, constant, co);
+  const double occlS = cpuSeconds() - t0;
+  std::printf("| %d | %s | %zu | %llu | %.1f %% | %.1f | %.1f |\n", n, instancing ? "instanced" : "flat", points.size(),
+              (unsigned long long)closest.stats.rays, 100.0 * double(hits) / double(std::max<uint64_t>(1, all)),
+              1e9 * closestS / double(std::max<uint64_t>(1, closest.stats.rays)),
+              1e9 * occlS / double(std::max<uint64_t>(1, occl.stats.rays)));
+  return 0;
+}
+
 struct Row {
   std::map<std::string, double> v;
   double operator[](const char* k) const {
@@ -185,12 +250,16 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {1, 2, 4, 8};
   std::vector<std::string> modes = {"instanced", "flat"};
   int childN = 0;
-  bool verbose = false;
+  bool verbose = false, census = false;
   std::string childMode, qualityName = "draft";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--verbose") {
       verbose = true;
+      continue;
+    }
+    if (a == "--census") {
+      census = true;
       continue;
     }
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -209,6 +278,9 @@ int main(int argc, char** argv) {
       cfg.texelsPerMeter = float(std::atof(v));
     } else if (a == "--threads") {
       cfg.threads = std::max(1, std::atoi(v));
+    } else if (a == "--bounces") {
+      if (std::string(v) == "auto") cfg.bounces = -1;
+      else if ((cfg.bounces = std::atoi(v)) < 1) return usage("--bounces takes a count of at least 1 or auto");
     } else if (a == "--pitch") {
       cfg.pitch = float(std::atof(v));
     } else if (a == "--modes") {
@@ -224,15 +296,32 @@ int main(int argc, char** argv) {
     }
   }
   if (!(cfg.texelsPerMeter > 0.0f)) return usage("--texels-per-meter must be positive");
-  if (childN > 0) return runChild(cfg, childN, childMode != "flat", verbose);
+  if (childN > 0) return runChild(cfg, childN, childMode != "flat", verbose, census);
+  if (census) {
+    std::printf("bench_scale --census: rays from the centre gazebo, 972 hemisphere rays per point, %d threads, CPU time\n",
+                cfg.threads);
+    std::printf("| N | mode | points | rays | hit geometry | closest-hit ns per ray | occlusion ns per ray |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    std::fflush(stdout);
+    const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+    for (int n : sizes)
+      for (const std::string& mode : modes) {
+        const std::string cmd = "'" + self + "' --census --child " + std::to_string(n) + " --child-mode " + mode +
+                                " --threads " + std::to_string(cfg.threads) + " --pitch " + std::to_string(cfg.pitch);
+        if (std::system(cmd.c_str()) != 0) return 2;
+        std::fflush(stdout);
+      }
+    return 0;
+  }
 
   if (!std::filesystem::exists(GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf")) {
     std::printf("bench_scale: skipped, %s is absent (../shared not checked out)\n",
                 GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf");
     return 0;
   }
-  std::printf("bench_scale: gazebo on an N x N grid, %s, %.0f texels/m, %d threads, one child process per row\n",
-              qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads);
+  std::printf("bench_scale: gazebo on an N x N grid, %s, %.0f texels/m, %d threads, bounces %s, one child process per row\n",
+              qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads,
+              cfg.bounces < 0 ? "auto" : std::to_string(cfg.bounces).c_str());
   // The machine is shared: CPU seconds (all threads) / threads estimate the wall time on an idle
   // one, so the per-texel and per-ray figures are CPU ones; the wall column shows the load.
   std::printf("| N | mode | instances | triangles | valid texels | rays | rays per texel | passes | texels s | "
@@ -245,9 +334,9 @@ int main(int argc, char** argv) {
   for (int n : sizes) {
     for (const std::string& mode : modes) {
       char cmd[1024];
-      std::snprintf(cmd, sizeof cmd, "'%s' --child %d --child-mode %s --quality %s --texels-per-meter %g --threads %d --pitch %g%s",
+      std::snprintf(cmd, sizeof cmd, "'%s' --child %d --child-mode %s --quality %s --texels-per-meter %g --threads %d --pitch %g --bounces %s%s",
                     self.c_str(), n, mode.c_str(), qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads,
-                    double(cfg.pitch), verbose ? " --verbose" : "");
+                    double(cfg.pitch), cfg.bounces < 0 ? "auto" : std::to_string(cfg.bounces).c_str(), verbose ? " --verbose" : "");
       FILE* pipe = popen(cmd, "r");
       if (!pipe) {
         std::fprintf(stderr, "bench_scale: cannot run %s\n", cmd);
