@@ -82,6 +82,7 @@ class EmbreeCapture final : public RadianceCapture {
   Status build(const Scene& scene, const EmbreeSceneOptions& options) {
     // One build thread: Embree's BVH (and so tie-breaking between equally near hits)
     // must not depend on how many cores the machine has.
+    incoherentBelowRays_ = size_t(std::max(0, options.incoherentBelowRays));
     device_ = rtcNewDevice("threads=1,set_affinity=0");
     if (!device_) return makeError("Embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
     if (rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_RAY_MASK_SUPPORTED) == 0)
@@ -392,11 +393,13 @@ class EmbreeCapture final : public RadianceCapture {
     std::vector<uint32_t> order;
     std::vector<uint32_t> rowOf, colOf;  // of each stratum of `order`
     std::vector<glm::vec2> column;       // cos, sin of each column's centre φ
+    std::vector<float> columnAngle;      // atan2 of `column` (float), for fewer than 24 columns
   };
   // A worker's buffers for making one point's directions (reused from point to point).
   struct DirectionScratch {
     HemisphereTables tables;
     std::vector<float> xi, delta, cosC, sinC;  // per kept stratum
+    std::vector<uint32_t> colK;                // per kept stratum: its column (fewer than 24 columns)
     std::vector<uint32_t> permCol, permRow;    // the point's column and row permutations
     std::vector<uint32_t> faceOrder;           // tiledOrder(n, n) of a cube face
     int faceOrderN = 0;
@@ -419,6 +422,10 @@ class EmbreeCapture final : public RadianceCapture {
         const double centre = 2.0 * kPi * (c + 0.5) / cols;
         t.column[size_t(c)] = {float(std::cos(centre)), float(std::sin(centre))};
       }
+      // The float centre angle that narrow columns add δ to (hemisphereDirections), once per
+      // column instead of once per ray: the same call on the same floats, so the same bits.
+      t.columnAngle.resize(size_t(cols));
+      for (int c = 0; c < cols; ++c) t.columnAngle[size_t(c)] = std::atan2(t.column[size_t(c)].y, t.column[size_t(c)].x);
     }
     return t;
   }
@@ -475,6 +482,7 @@ class EmbreeCapture final : public RadianceCapture {
     deltaT.resize(xiT.size());
     cosC.resize(xiT.size());
     sinC.resize(xiT.size());
+    if (cols < 24) scratch.colK.resize(xiT.size());
     // Correlated multi-jittered placement (Kensler 2013): one sample per stratum, and inside
     // its stratum the sample's offset along cosθ's CDF is slot permCol[c] of `cols` slots and
     // its offset along φ slot permRow[r] of `rows`, the two permutations shared by the whole
@@ -511,6 +519,7 @@ class EmbreeCapture final : public RadianceCapture {
       deltaT[n] = columnWidth * (jy - 0.5f);
       cosC[n] = tables.column[size_t(c)].x;
       sinC[n] = tables.column[size_t(c)].y;
+      if (cols < 24) scratch.colK[n] = uint32_t(c);
       out.cell[first + n] = k;
       ++n;
     }
@@ -518,7 +527,7 @@ class EmbreeCapture final : public RadianceCapture {
     // < 1e-8 for cols ≥ 24), not two libm calls per ray; narrower columns add δ exactly.
     if (cols < 24) {
       for (size_t i = 0; i < n; ++i) {
-        const float phi = std::atan2(sinC[i], cosC[i]) + deltaT[i];
+        const float phi = tables.columnAngle[scratch.colK[i]] + deltaT[i];
         cosC[i] = std::cos(phi);
         sinC[i] = std::sin(phi);
         deltaT[i] = 0.0f;
@@ -634,8 +643,10 @@ class EmbreeCapture final : public RadianceCapture {
     // rays through instances. There Embree 3.13's coherent packet traversal can fail to return
     // once every ray of the packet is blocked (the courtyard's instanced boxes: minutes on one
     // packet; tests/samples/courtyard_capture_test.cpp), so those packets go incoherent.
-    context.flags = options.occlusionOnly && !instances_.empty() ? RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT
-                                                                 : RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    // A sparse point's packets (EmbreeSceneOptions::incoherentBelowRays) go incoherent too.
+    const bool sparse = end - begin < incoherentBelowRays_;
+    context.flags = (options.occlusionOnly && !instances_.empty()) || sparse ? RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT
+                                                                             : RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     alignas(64) int valid[kPacket];
     const SurfaceHit miss;
     RayGroup g;
@@ -857,6 +868,7 @@ class EmbreeCapture final : public RadianceCapture {
 
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  size_t incoherentBelowRays_ = 0;  // EmbreeSceneOptions::incoherentBelowRays
   std::vector<std::unique_ptr<GeometryInfo>> geometries_;
   std::vector<int> ids_;  // top-level Embree geometry id -> geometries_ index (-1: an instance)
   std::vector<std::unique_ptr<SharedMesh>> sharedMeshes_;

@@ -24,6 +24,13 @@ struct EmbreeSceneOptions {
   bool instancing = true;
   size_t instancingMinTriangles = 256;
   size_t instancingMinCopies = size_t(1) << 20;
+  // A point traced with fewer rays than this sends its 16-ray packets down Embree's incoherent
+  // traversal instead of the coherent (frustum) one. A sparse point's packet (the later passes'
+  // 48 rays at draft: each packet spans a third of the hemisphere) makes the coherent traversal
+  // visit the union of its rays' nodes, and in a large scene that is most of the BVH
+  // (docs/performance.md "Scaling"). The two traversals round a few hits differently, so a bake
+  // with sparse points changes in its last bits; 0 = every packet coherent, the traversal before.
+  int incoherentBelowRays = 0;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:
