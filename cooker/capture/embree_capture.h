@@ -30,7 +30,7 @@ struct EmbreeSceneOptions {
   // visit the union of its rays' nodes, and in a large scene that is most of the BVH
   // (docs/performance.md "Scaling"). The two traversals round a few hits differently, so a bake
   // with sparse points changes in its last bits; 0 = every packet coherent, the traversal before.
-  int incoherentBelowRays = 0;
+  int incoherentBelowRays = 100;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:

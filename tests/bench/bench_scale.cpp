@@ -19,7 +19,8 @@
 // share of rays that hit geometry and the CPU ns per ray of closest-hit rays (with a constant
 // radiance at hits: traversal and the capture's own work, no shading) and of occlusion rays
 // (pass 1's sky rays): what a ray costs as the neighbours close in, apart from the shading and the
-// pass count.
+// pass count. The last two columns trace 48 closest-hit rays a point (the later passes' count),
+// in coherent packets and in incoherent ones (EmbreeSceneOptions::incoherentBelowRays).
 //
 // --verbose prints each bake's passes (rays, captured and interpolated texels) on stderr.
 //
@@ -196,6 +197,7 @@ int runCensus(const Scene& scene, int n, bool instancing, int threads) {
     }
   EmbreeSceneOptions eo;
   eo.instancing = instancing;
+  eo.incoherentBelowRays = 0;  // every packet coherent (the sparse comparison below sets it)
   auto capture = makeEmbreeCapture(scene, eo);
   if (!capture) {
     std::fprintf(stderr, "bench_scale: %s\n", capture.message().c_str());
@@ -220,10 +222,24 @@ int runCensus(const Scene& scene, int n, bool instancing, int threads) {
   t0 = cpuSeconds();
   const CaptureResult occl = (*capture)->capture(points, constant, co);
   const double occlS = cpuSeconds() - t0;
-  std::printf("| %d | %s | %zu | %llu | %.1f %% | %.1f | %.1f |\n", n, instancing ? "instanced" : "flat", points.size(),
-              (unsigned long long)closest.stats.rays, 100.0 * double(hits) / double(std::max<uint64_t>(1, all)),
-              1e9 * closestS / double(std::max<uint64_t>(1, closest.stats.rays)),
-              1e9 * occlS / double(std::max<uint64_t>(1, occl.stats.rays)));
+  // Sparse points (the later passes' 48 rays at draft), closest hits: coherent packets, then
+  // incoherent ones (EmbreeSceneOptions::incoherentBelowRays).
+  co.occlusionOnly = false;
+  co.hemisphereSamples = 48;
+  t0 = cpuSeconds();
+  const CaptureResult sparseCoherent = (*capture)->capture(points, constant, co);
+  const double sparseCoherentS = cpuSeconds() - t0;
+  eo.incoherentBelowRays = 100;
+  auto incoherent = makeEmbreeCapture(scene, eo);
+  if (!incoherent) return 2;
+  t0 = cpuSeconds();
+  const CaptureResult sparseIncoherent = (*incoherent)->capture(points, constant, co);
+  const double sparseIncoherentS = cpuSeconds() - t0;
+  auto perRay = [](double s, const CaptureResult& r) { return 1e9 * s / double(std::max<uint64_t>(1, r.stats.rays)); };
+  std::printf("| %d | %s | %zu | %llu | %.1f %% | %.1f | %.1f | %.1f | %.1f |\n", n, instancing ? "instanced" : "flat",
+              points.size(), (unsigned long long)closest.stats.rays,
+              100.0 * double(hits) / double(std::max<uint64_t>(1, all)), perRay(closestS, closest), perRay(occlS, occl),
+              perRay(sparseCoherentS, sparseCoherent), perRay(sparseIncoherentS, sparseIncoherent));
   return 0;
 }
 
@@ -302,8 +318,9 @@ int main(int argc, char** argv) {
   if (census) {
     std::printf("bench_scale --census: rays from the centre gazebo, 972 hemisphere rays per point, %d threads, CPU time\n",
                 cfg.threads);
-    std::printf("| N | mode | points | rays | hit geometry | closest-hit ns per ray | occlusion ns per ray |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("| N | mode | points | rays | hit geometry | closest-hit ns per ray | occlusion ns per ray | "
+                "48 rays a point: coherent ns per ray | incoherent ns per ray |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     std::fflush(stdout);
     const std::string self = std::filesystem::canonical("/proc/self/exe").string();
     for (int n : sizes)
