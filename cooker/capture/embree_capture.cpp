@@ -158,6 +158,14 @@ class EmbreeCapture final : public RadianceCapture {
         }
       }
     }
+    // Sparse packets go incoherent only in a scene large enough (EmbreeSceneOptions).
+    size_t traced = 0;
+    for (const auto& g : geometries_)
+      if (g->instance >= 0) traced += g->indices.size() / 3;
+    for (const InstanceInfo& inst : instances_)
+      for (const int gi : inst.mesh->geometryOf)
+        if (gi >= 0) traced += geometries_[size_t(gi)]->indices.size() / 3;
+    if (traced < options.incoherentMinTriangles) incoherentBelowRays_ = 0;
     rtcCommitScene(scene_);
     RTCError err = rtcGetDeviceError(device_);
     if (err != RTC_ERROR_NONE) return makeError("Embree: scene build failed (error " + std::to_string(int(err)) + ")");

@@ -28,9 +28,13 @@ struct EmbreeSceneOptions {
   // traversal instead of the coherent (frustum) one. A sparse point's packet (the later passes'
   // 48 rays at draft: each packet spans a third of the hemisphere) makes the coherent traversal
   // visit the union of its rays' nodes, and in a large scene that is most of the BVH
-  // (docs/performance.md "Scaling"). The two traversals round a few hits differently, so a bake
-  // with sparse points changes in its last bits; 0 = every packet coherent, the traversal before.
+  // (docs/performance.md "Scaling"). In a small scene the coherent traversal is the faster one
+  // (the lone gazebo's 730 triangles: 172 against 201 ns a ray), so this holds only in scenes
+  // of at least incoherentMinTriangles triangles as traced (an instance counts its mesh's). The
+  // two traversals round a few hits differently, so a bake with sparse points in such a scene
+  // changes in its last bits; 0 = every packet coherent, the traversal before.
   int incoherentBelowRays = 100;
+  size_t incoherentMinTriangles = 4096;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:
