@@ -24,6 +24,17 @@ struct EmbreeSceneOptions {
   bool instancing = true;
   size_t instancingMinTriangles = 256;
   size_t instancingMinCopies = size_t(1) << 20;
+  // A point traced with fewer rays than this sends its 16-ray packets down Embree's incoherent
+  // traversal instead of the coherent (frustum) one. A sparse point's packet (the later passes'
+  // 48 rays at draft: each packet spans a third of the hemisphere) makes the coherent traversal
+  // visit the union of its rays' nodes, and in a large scene that is most of the BVH
+  // (docs/performance.md "Scaling"). In a small scene the coherent traversal is the faster one
+  // (the lone gazebo's 730 triangles: 172 against 201 ns a ray), so this holds only in scenes
+  // of at least incoherentMinTriangles triangles as traced (an instance counts its mesh's). The
+  // two traversals round a few hits differently, so a bake with sparse points in such a scene
+  // changes in its last bits; 0 = every packet coherent, the traversal before.
+  int incoherentBelowRays = 100;
+  size_t incoherentMinTriangles = 4096;
 };
 
 // Builds the ray-tracing scene from the static geometry of `scene` (kept by reference:
