@@ -295,6 +295,21 @@ TEST(GlRadiosity, GlimcookBakesWithTheGlCapture) {
   EXPECT_NE(readFile(dir + "/bad.txt").find("--capture gl"), std::string::npos) << readFile(dir + "/bad.txt");
   EXPECT_TRUE(readFile(dir + "/bad.glim").empty());
 
+  // No GL 3.3 core context (Mesa told to offer GL 3.0 at most): the bake fails naming the option and
+  // the missing context, and writes nothing. Only asserted on Mesa, which reads the variable.
+  Scene one;
+  addGround(one, 1.0f, addMaterial(one, glm::vec3(0.5f)));
+  auto probe = GlCapture::create(one);
+  ASSERT_TRUE(probe.ok());
+  if ((*probe)->deviceInfo().find("Mesa") != std::string::npos) {
+    EXPECT_NE(0, runCommand("MESA_GL_VERSION_OVERRIDE=3.0 " + bin + "/glimcook bake " + level + common +
+                            " --capture gl -o " + dir + "/nogl.glim > " + dir + "/nogl.txt 2>&1"));
+    const std::string why = readFile(dir + "/nogl.txt");
+    EXPECT_NE(why.find("--capture gl"), std::string::npos) << why;
+    EXPECT_NE(why.find("GL 3.3"), std::string::npos) << why;
+    EXPECT_TRUE(readFile(dir + "/nogl.glim").empty());
+  }
+
   for (const char* out : {"a.glim", "b.glim"})
     ASSERT_EQ(0, runCommand(bin + "/glimcook bake " + level + common + " --capture gl -o " + dir + "/" + out + " > " +
                             dir + "/" + out + ".log 2>&1"))
