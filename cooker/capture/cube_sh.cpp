@@ -9,6 +9,13 @@ namespace {
 // Solid angle of the part of a face (at distance 1) between the origin corner and (x, y).
 double areaElement(double x, double y) { return std::atan2(x * y, std::sqrt(x * x + y * y + 1.0)); }
 
+uint64_t mix64(uint64_t x) {  // splitmix64's finaliser, as the Embree capture's point hash
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
 }  // namespace
 
 glm::dvec3 cubeDirection(int face, double s, double t) {
@@ -22,6 +29,28 @@ glm::dvec3 cubeDirection(int face, double s, double t) {
     default: d = {-s, -t, -1.0}; break;
   }
   return glm::normalize(d);
+}
+
+glm::mat3 cubeFrameMatrix(CubeFrame frame, const glm::vec3& normal, uint32_t seed, uint64_t key) {
+  if (frame == CubeFrame::World) return glm::mat3(1.0f);
+  const glm::vec3 n = normal;
+  // Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin 2017, "Building an Orthonormal
+  // Basis, Revisited": right-handed (b1 × b2 = n), continuous except across n.z = 0's sign.
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  glm::vec3 b1(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+  glm::vec3 b2(b, sign + n.y * n.y * a, -n.y);
+  if (frame == CubeFrame::Twisted) {
+    // A quarter turn covers every pattern (the cube's faces repeat every 90° about +Z).
+    const uint64_t h = mix64(mix64((uint64_t(seed) << 32) ^ key) ^ 0x7715A11CE0000000ull);
+    const double angle = 0.5 * 3.14159265358979323846 * double(h >> 40) / double(1 << 24);
+    const float c = float(std::cos(angle)), s = float(std::sin(angle));
+    const glm::vec3 t1 = c * b1 + s * b2, t2 = c * b2 - s * b1;
+    b1 = t1;
+    b2 = t2;
+  }
+  return glm::mat3(b1, b2, n);
 }
 
 CubeLayout makeCubeLayout(int n) {

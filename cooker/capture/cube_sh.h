@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,6 +33,27 @@ CubeLayout makeCubeLayout(int n);
 
 // Unit direction through cube face `face` at face coordinates (s, t) in [−1, 1].
 glm::dvec3 cubeDirection(int face, double s, double t);
+
+// How a point's capture cube is turned (CaptureOptions::cubeFrame; docs/bake.md "Cube frames").
+enum class CubeFrame : uint8_t {
+  // The world's axes for every point: neighbouring points see along the same directions, and the
+  // horizon of a surface that faces no axis cuts through texels (each counted whole or not at all).
+  World,
+  // +Z along the point's normal (a normal-aligned hemicube, lightmapper.h's layout): the kept
+  // texels are exactly the +Z face and the upper halves of the four side faces, 3N² for even N,
+  // and the horizon runs along texel edges. X and Y come from the normal alone (the branchless
+  // orthonormal basis of Duff et al. 2017), so points on one plane share their directions.
+  Normal,
+  // As Normal, turned about the normal by a seeded angle per point (its sample key): the
+  // directions' pattern differs from point to point, so what aliases on one point does not
+  // repeat on its neighbours.
+  Twisted,
+};
+
+// Columns: the world directions of the cube's +X, +Y, +Z axes (a rotation: det = +1). World gives
+// the identity; Normal and Twisted put +Z on `normal` (unit). `seed` and `key` pick the twist as
+// the Embree capture's point hash does (CaptureOptions::seed, CapturePoint::sampleKey or index).
+glm::mat3 cubeFrameMatrix(CubeFrame frame, const glm::vec3& normal, uint32_t seed, uint64_t key);
 
 // Projects radiance[k] (one RGB value per texel of `layout`) to SH, accumulating in double.
 math::Sh1Rgb projectCubeToSh(const CubeLayout& layout, const glm::vec3* radiance);

@@ -562,7 +562,12 @@ class EmbreeCapture final : public RadianceCapture {
       faceOrder = tiledOrder(n, n);
       faceOrderN = n;
     }
+    // A turned cube (CubeFrame Normal/Twisted): directions from the cube's frame to the world's;
+    // a texel is above the surface where its direction's z in the cube's frame is.
+    const bool turned = options.cubeFrame != CubeFrame::World && !p.fullSphere;
+    const glm::mat3 frame = turned ? cubeFrameMatrix(options.cubeFrame, p.normal, options.seed, key) : glm::mat3(1.0f);
     for (int face = 0; face < 6; ++face) {
+      if (turned && face == 5) continue;  // −Z: wholly below the surface
       for (const uint32_t t : faceOrder) {
         const int j = int(t) / n, i = int(t) % n;
         const size_t k = layout.index(face, i, j);
@@ -576,7 +581,12 @@ class EmbreeCapture final : public RadianceCapture {
           dir = glm::vec3(cubeDirection(face, s, tt));
           w = h * h / std::pow(1.0 + s * s + tt * tt, 1.5);
         }
-        if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) continue;  // below the surface: no light
+        if (turned) {
+          if (!(dir.z > 0.0f)) continue;  // below the surface: no light
+          dir = frame * dir;
+        } else if (!p.fullSphere && glm::dot(dir, p.normal) <= 0.0f) {
+          continue;  // below the surface: no light
+        }
         out.push(dir, float(w), uint32_t(k));
       }
     }

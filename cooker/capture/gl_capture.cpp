@@ -101,7 +101,9 @@ uniform sampler2D u_radiance;  // the atlas
 uniform sampler2D u_weights;   // N x 6N: Y_i x solid angle
 uniform sampler2D u_centres;   // N x 6N: texel centre direction, solid angle
 uniform int u_fromSolidAngle;  // 1: the weights from the centre and solid angle, 0: from u_weights
-uniform sampler2D u_points;    // tile grid: normal, w = 1 full sphere, 0 hemisphere, -1 no point
+uniform sampler2D u_points;    // tile grid: normal in the cube's frame, w = 1 full sphere, 0 hemisphere, -1 no point
+uniform sampler2D u_frameX;    // tile grid: the world direction of the point's cube +X (CubeFrame)
+uniform sampler2D u_frameY;    // and of its +Y; +Z = X × Y
 uniform sampler2D u_sky;       // equirect sky (u_skyImage = 1)
 uniform int u_n;
 uniform int u_skyImage;
@@ -125,6 +127,9 @@ void main() {
   int tileRows = 6 * u_n;
   int ly = y - (y / tileRows) * tileRows;
   vec4 point = texelFetch(u_points, ivec2(tx, y / tileRows), 0);
+  vec3 fx = texelFetch(u_frameX, ivec2(tx, y / tileRows), 0).xyz;
+  vec3 fy = texelFetch(u_frameY, ivec2(tx, y / tileRows), 0).xyz;
+  mat3 frame = mat3(fx, fy, cross(fx, fy));
   vec4 a0 = vec4(0.0), a1 = vec4(0.0), a2 = vec4(0.0), a3 = vec4(0.0);
   if (point.w >= 0.0) {
     for (int i = 0; i < u_n; ++i) {
@@ -134,7 +139,7 @@ void main() {
       vec4 t = texelFetch(u_radiance, ivec2(tx * u_n + i, y), 0);
       vec4 w = u_fromSolidAngle == 1 ? cw.w * vec4(0.28209479177387814, 0.4886025119029199 * dir.yzx)
                                      : texelFetch(u_weights, ivec2(i, ly), 0);
-      vec3 L = t.a == 0.0 ? sky(dir) : t.rgb;
+      vec3 L = t.a == 0.0 ? sky(frame * dir) : t.rgb;
       a0 += vec4(w.x * L, t.a == 2.0 ? 1.0 : 0.0);
       a1 += vec4(w.y * L, 1.0);
       a2 += vec4(w.z * L, 0.0);
@@ -654,13 +659,8 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
   glDisable(GL_SCISSOR_TEST);
   glFrontFace(GL_CCW);
   const float nearPlane = std::max(1e-7f, m.setup.nearFraction * std::max(options.normalOffset, 1e-6f));
-  FaceAxes axes[6];
-  int frontIsCcw[6];
-  for (int f = 0; f < 6; ++f) {
-    axes[f] = faceAxes(f);
-    // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW.
-    frontIsCcw[f] = glm::determinant(glm::mat3(axes[f].u, axes[f].v, axes[f].a)) < 0.0f ? 1 : 0;
-  }
+  FaceAxes cubeAxes[6];
+  for (int f = 0; f < 6; ++f) cubeAxes[f] = faceAxes(f);
   // Shape lights do not occlude an occlusionOnly capture (the Embree occlusion rays ignore them).
   const GLsizei drawnIndices = options.occlusionOnly ? m.meshIndexCount : m.indexCount;
   std::vector<uint32_t> faceIndices;  // the batch's faces' triangles
@@ -673,11 +673,14 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
   struct PointPlan {
     bool planned = false;
     glm::vec3 eye{0.0f};
+    FaceAxes axes[6];  // the faces' world axes (the point's cube frame)
+    int frontIsCcw[6] = {};
     float invFar = 0.0f, za = 0.0f, zb = 0.0f;
     FacePlan plan[6];
   };
   std::vector<PointPlan> pointPlans(static_cast<size_t>(perBatch));
-  std::vector<float> pointData(size_t(perBatch) * 4);
+  std::vector<float> pointData(size_t(perBatch) * 4), frameX(size_t(perBatch) * 4), frameY(size_t(perBatch) * 4);
+  std::vector<glm::mat3> frames(static_cast<size_t>(perBatch));
   std::vector<float> readback[4];
   for (auto& r : readback) r.resize(size_t(perBatch) * 4);
 
@@ -707,6 +710,8 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     const GLint uClip = m.render->uniform("u_clip"), uEye = m.render->uniform("u_eye");
     const GLint uInvFar = m.render->uniform("u_invFar"), uFront = m.render->uniform("u_frontIsCcw");
     std::fill(pointData.begin(), pointData.end(), -1.0f);
+    std::fill(frameX.begin(), frameX.end(), 0.0f);
+    std::fill(frameY.begin(), frameY.end(), 0.0f);
     // Plan points until their face lists reach kMaxFaceIndices (large scenes), upload the lists
     // once, draw those points; repeat.
     for (size_t kBegin = 0, kEnd = 0; kBegin < count; kBegin = kEnd) {
@@ -714,9 +719,20 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
       for (kEnd = kBegin; kEnd < count && faceIndices.size() < kMaxFaceIndices; ++kEnd) {
         const size_t k = kEnd;
         const CapturePoint& p = points[first + k];
+        // The point's cube frame (world axes for probes); the reduction tests the hemisphere and
+        // weighs in the cube's frame, and the sums turn back to the world's below.
+        const bool turned = options.cubeFrame != CubeFrame::World && !p.fullSphere;
+        const uint64_t key = p.sampleKey == CapturePoint::kIndexKey ? uint64_t(first + k) : p.sampleKey;
+        const glm::mat3 frame = turned ? cubeFrameMatrix(options.cubeFrame, p.normal, options.seed, key) : glm::mat3(1.0f);
+        frames[k] = frame;
+        const glm::vec3 cubeNormal = turned ? glm::vec3(0.0f, 0.0f, 1.0f) : p.normal;
         float* pd = &pointData[k * 4];
-        pd[0] = p.normal.x; pd[1] = p.normal.y; pd[2] = p.normal.z;
+        pd[0] = cubeNormal.x; pd[1] = cubeNormal.y; pd[2] = cubeNormal.z;
         pd[3] = p.fullSphere ? 1.0f : 0.0f;
+        for (int c = 0; c < 3; ++c) {
+          frameX[k * 4 + size_t(c)] = frame[0][c];
+          frameY[k * 4 + size_t(c)] = frame[1][c];
+        }
         pointPlans[k] = PointPlan{};
         if (m.indexCount == 0 && !m.setup.clearPerFace) continue;
         pointPlans[k].planned = true;
@@ -731,6 +747,11 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         farDist = farDist * 1.01f + 1e-3f;
         PointPlan& pp = pointPlans[k];
         pp.eye = eye;
+        for (int f = 0; f < 6; ++f) {
+          pp.axes[f] = {frame * cubeAxes[f].u, frame * cubeAxes[f].v, frame * cubeAxes[f].a};
+          // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW.
+          pp.frontIsCcw[f] = glm::determinant(glm::mat3(pp.axes[f].u, pp.axes[f].v, pp.axes[f].a)) < 0.0f ? 1 : 0;
+        }
         pp.invFar = 1.0f / farDist;
         // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
         pp.za = (farDist + nearPlane) / (farDist - nearPlane);
@@ -739,7 +760,8 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         // Per face: is it drawn, its scissor, and (culling) the triangles that can cover one of its
         // kept texels.
         for (int f = 0; f < 6; ++f) {
-          const FaceAxes& ax = axes[f];
+          const FaceAxes& ax = pp.axes[f];
+          if (turned && f == 5) continue;  // −Z: wholly below the surface
           if (!p.fullSphere) {
             // A face whose four corners lie on or below the surface holds no texel above it.
             bool any = false;
@@ -836,7 +858,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         for (int f = 0; f < 6; ++f) {
           const FacePlan& fp = pp.plan[f];
           if (!fp.drawn) continue;
-          const FaceAxes& ax = axes[f];
+          const FaceAxes& ax = pp.axes[f];
           glViewport(tx * n, (ty * 6 + f) * n, n, n);
           if (scissor) {
             glScissor(tx * n + fp.i0, (ty * 6 + f) * n + fp.j0, fp.i1 - fp.i0 + 1, fp.j1 - fp.j0 + 1);
@@ -853,7 +875,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
           }
           clip[3][2] = zb;
           glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
-          glUniform1i(uFront, frontIsCcw[f]);
+          glUniform1i(uFront, pp.frontIsCcw[f]);
           glDrawElements(GL_TRIANGLES, GLsizei(fp.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(fp.first * sizeof(uint32_t)));
         }
       }
@@ -862,6 +884,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     gfx::Texture pointsTex = floatTexture(cols, rows, pointData.data());
+    gfx::Texture frameXTex = floatTexture(cols, rows, frameX.data()), frameYTex = floatTexture(cols, rows, frameY.data());
 
     // 2. Project and sum rows.
     glBindFramebuffer(GL_FRAMEBUFFER, rowSums->fbo.get());
@@ -877,6 +900,8 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     bindUnit(*m.project, "u_weights", m.weightTex.get());
     bindUnit(*m.project, "u_centres", m.centreTex.get());
     bindUnit(*m.project, "u_points", pointsTex.get());
+    bindUnit(*m.project, "u_frameX", frameXTex.get());
+    bindUnit(*m.project, "u_frameY", frameYTex.get());
     bindUnit(*m.project, "u_sky", m.skyTex.get());
     glUniform1i(m.project->uniform("u_n"), n);
     glUniform1i(m.project->uniform("u_fromSolidAngle"), m.setup.projectFromSolidAngle ? 1 : 0);
@@ -919,6 +944,15 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     for (size_t k = 0; k < count; ++k) {
       math::Sh1Rgb& sh = result.sh[first + k];
       for (int c = 0; c < 4; ++c) sh.c[size_t(c)] = glm::vec3(readback[c][k * 4], readback[c][k * 4 + 1], readback[c][k * 4 + 2]);
+      if (frames[k] != glm::mat3(1.0f)) {
+        // The linear band (Y1·y, Y1·z, Y1·x) is a vector in the cube's frame: turn it to the world's.
+        for (int ch = 0; ch < 3; ++ch) {
+          const glm::vec3 l = frames[k] * glm::vec3(sh.c[3][ch], sh.c[1][ch], sh.c[2][ch]);
+          sh.c[1][ch] = l.y;
+          sh.c[2][ch] = l.z;
+          sh.c[3][ch] = l.x;
+        }
+      }
       const float back = readback[0][k * 4 + 3], kept = readback[1][k * 4 + 3];
       result.backFaceFraction[first + k] = kept > 0.0f ? back / kept : 0.0f;
       result.stats.rays += uint64_t(std::llround(double(kept)));

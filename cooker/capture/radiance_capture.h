@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include "cooker/capture/cube_sh.h"
 #include "platform/result.h"
 #include "runtime/math/sh.h"
 
@@ -66,6 +67,9 @@ struct CaptureOptions {
   int cubeResolution = 32;   // N: texels per cube face edge
   bool jitter = false;       // stratified: one ray at a seeded random spot inside each cube texel
   CaptureSampler sampler = CaptureSampler::Cube;
+  // Cube sampler, points without fullSphere: how each point's cube is turned (cube_sh.h). Probes
+  // (fullSphere) always use the world's axes.
+  CubeFrame cubeFrame = CubeFrame::World;
   int hemisphereSamples = 0;  // Hemisphere: rays per point, rounded to 3R²; 0 = 3N² (the cube's hemisphere)
   // Every hit carries no light (a sky-only pass with no emissive geometry or shape light):
   // trace occlusion rays (any hit, rtcOccluded16) and call the radiance function for misses

@@ -417,4 +417,80 @@ TEST(EmbreeCapture, AdaptiveRaysAreBitIdenticalWhateverTheThreadCount) {
   EXPECT_EQ(std::memcmp(a.sh.data(), b.sh.data(), a.sh.size() * sizeof(a.sh[0])), 0);
 }
 
+// Turned cubes (CaptureOptions::cubeFrame, cube_sh.h) under an open sky whose radiance is linear in
+// the direction, L(d) = c + a·d, at points with tilted normals. The L1 projection of the light above
+// a normal n has a closed form: ∫_H Y0·L dω = Y0(2πc + π a·n), ∫_H d·L dω = π c n + (2π/3) a (the
+// hemisphere holds half of ∫ d dᵀ dω = (4π/3) I). A cube turned to the normal has its horizon on
+// texel edges and keeps exactly 3N² texels; the world's cube cuts the horizon through texels, which
+// it counts whole or not at all, so its error is first order in the texel size. What is left on
+// the turned cube is the midpoint rule at a kink along the texel grid (cube_sh.h: (h²/24)·jump,
+// ≈ 3e-4 of the DC at N = 32). Measured: world 1.3e-2, normal and twisted 3.7e-4.
+TEST(EmbreeCapture, TurnedCubesFollowTheHorizonExactly) {
+  Scene empty;
+  auto cap = makeEmbreeCapture(empty);
+  ASSERT_TRUE(cap.ok()) << cap.message();
+  const float c = 1.0f;
+  const glm::vec3 a(0.3f, -0.2f, 0.5f);
+  const RadianceFn sky = [&](const SurfaceHit& h, const glm::vec3& d) {
+    return h.kind == SurfaceHit::Kind::Miss ? glm::vec3(c + glm::dot(a, d)) : glm::vec3(0.0f);
+  };
+  std::vector<CapturePoint> pts;
+  for (int i = 0; i < 12; ++i) {
+    const float t = float(i) * 0.61f;
+    pts.push_back({{0, 0, 0}, glm::normalize(glm::vec3(std::cos(t), 0.4f + 0.3f * std::sin(1.7f * t), std::sin(t)))});
+  }
+  pts.push_back({{0, 0, 0}, {0, 0, -1}});  // n.z < 0: the other branch of the basis
+  pts.push_back({{0, 0, 0}, {0, 1, 0}});
+  const int n = 32;
+  double worst[3] = {0, 0, 0};
+  for (int fi = 0; fi < 3; ++fi) {
+    CaptureOptions o;
+    o.cubeResolution = n;
+    o.threads = 2;
+    o.cubeFrame = fi == 0 ? CubeFrame::World : fi == 1 ? CubeFrame::Normal : CubeFrame::Twisted;
+    const CaptureResult r = (*cap)->capture(pts, sky, o);
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const glm::dvec3 nn(pts[i].normal), aa(a);
+      const double dc = glim::math::kShY0 * (2.0 * kPi * c + kPi * glm::dot(aa, nn));
+      const glm::dvec3 lin = glim::math::kShY1 * (kPi * c * nn + (2.0 * kPi / 3.0) * aa);
+      const double got[4] = {r.sh[i].c[0].x, r.sh[i].c[1].x, r.sh[i].c[2].x, r.sh[i].c[3].x};
+      const double want[4] = {dc, lin.y, lin.z, lin.x};
+      for (int k = 0; k < 4; ++k) worst[fi] = std::max(worst[fi], std::abs(got[k] - want[k]) / dc);
+    }
+    if (fi > 0) {
+      EXPECT_EQ(r.stats.rays, uint64_t(pts.size()) * uint64_t(3 * n * n)) << "3N² texels per point";
+    }
+  }
+  std::printf("linear sky, N = %d, largest SH error / DC: world %.2e, normal %.2e, twisted %.2e\n", n, worst[0], worst[1],
+              worst[2]);
+  EXPECT_LE(worst[1], 5e-4);
+  EXPECT_LE(worst[2], 5e-4);
+  EXPECT_GT(worst[0], 5.0 * worst[1]) << "the world's cube cuts the horizon through texels";
+}
+
+// A twisted cube is seeded per point: the same result whatever the thread count or batch, and a
+// different pattern from the untwisted one under a roof (the same light, other directions).
+TEST(EmbreeCapture, TwistedCubesAreBitIdenticalWhateverTheThreadCountAndBatch) {
+  Scene s;
+  addQuad(s, 0.5f, 1.0f, /*up=*/false);
+  auto cap = makeEmbreeCapture(s);
+  ASSERT_TRUE(cap.ok()) << cap.message();
+  std::vector<CapturePoint> pts = planePoints(23);
+  for (size_t i = 0; i < pts.size(); ++i) pts[i].sampleKey = 1000 + i;
+  CaptureOptions o;
+  o.cubeResolution = 12;
+  o.cubeFrame = CubeFrame::Twisted;
+  o.threads = 1;
+  const CaptureResult one = (*cap)->capture(pts, uniformSkyOnly(), o);
+  o.threads = 2;
+  const CaptureResult two = (*cap)->capture(pts, uniformSkyOnly(), o);
+  const std::vector<CapturePoint> tail(pts.begin() + 5, pts.end());
+  const CaptureResult part = (*cap)->capture(tail, uniformSkyOnly(), o);
+  ASSERT_EQ(std::memcmp(one.sh.data(), two.sh.data(), one.sh.size() * sizeof(one.sh[0])), 0);
+  ASSERT_EQ(std::memcmp(part.sh.data(), one.sh.data() + 5, part.sh.size() * sizeof(part.sh[0])), 0);
+  o.cubeFrame = CubeFrame::Normal;
+  const CaptureResult plain = (*cap)->capture(pts, uniformSkyOnly(), o);
+  EXPECT_NE(std::memcmp(plain.sh.data(), one.sh.data(), one.sh.size() * sizeof(one.sh[0])), 0);
+}
+
 }  // namespace

@@ -489,6 +489,97 @@ TEST(GlCapture, ShapeLightsMatchEmbree) {
   }
 }
 
+// Turned cubes (CaptureOptions::cubeFrame: Normal, Twisted) against the Embree capture of the same
+// turned directions: a vertex-lit ground and box under an equirect sky (so that the sky's lookup
+// and the linear band are turned back to the world's frame correctly), points on tilted faces and
+// the ground, and two probes (fullSphere: always the world's cube). Each point keeps 3N² texels,
+// as the Embree capture traces. Allowed 1 % of the DC, as the other GL–Embree comparisons.
+TEST(GlCapture, TurnedCubesMatchEmbree) {
+  Scene s;
+  const int mat = glim::test::addMaterial(s, glm::vec3(0.5f));
+  glim::test::addGround(s, 20.0f, mat);
+  glim::test::addBox(s, {0.2f, 0.0f, -0.6f}, {0.9f, 1.1f, 0.1f}, /*inward=*/false, mat);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<std::vector<std::vector<glm::vec3>>> lo(s.instances.size());
+  GlRadianceScene field;
+  for (size_t ii = 0; ii < s.instances.size(); ++ii) {
+    for (const Primitive& p : s.meshes[size_t(s.instances[ii].mesh)].primitives) {
+      lo[ii].emplace_back();
+      for (size_t k = 0; k < p.positions.size(); ++k) lo[ii].back().push_back({0.2f + u(rng), 0.5f * u(rng), 2.0f * u(rng)});
+    }
+    GlRadianceScene::Instance fi;
+    fi.vertexRadiance = lo[ii];
+    field.instances.push_back(fi);
+  }
+  Sky sky;
+  sky.type = SkyType::Image;
+  sky.imageWidth = 64;
+  sky.imageHeight = 32;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) {
+      sky.imageRgb.push_back(0.5f + float(x) / 64.0f);
+      sky.imageRgb.push_back(2.0f * float(y) / 32.0f);
+      sky.imageRgb.push_back(x < 16 ? 3.0f : 0.25f);
+    }
+  field.skyWidth = sky.imageWidth;
+  field.skyHeight = sky.imageHeight;
+  field.skyRgb = sky.imageRgb;
+  GL_CAPTURE_OR_SKIP(gl, s);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  auto embree = makeEmbreeCapture(s);
+  ASSERT_TRUE(embree.ok()) << embree.message();
+  const RadianceFn shade = [&](const SurfaceHit& h, const glm::vec3& d) {
+    if (h.kind == SurfaceHit::Kind::Miss) return skyRadiance(sky, d);
+    if (h.kind != SurfaceHit::Kind::Mesh || h.backFace) return glm::vec3(0.0f);
+    const Primitive& p = s.meshes[size_t(s.instances[size_t(h.instance)].mesh)].primitives[size_t(h.primitive)];
+    const uint32_t* idx = &p.indices[size_t(h.triangle) * 3];
+    const auto& v = lo[size_t(h.instance)][size_t(h.primitive)];
+    const float w1 = h.barycentric.x, w2 = h.barycentric.y, w0 = 1.0f - w1 - w2;
+    return w0 * v[idx[0]] + w1 * v[idx[1]] + w2 * v[idx[2]];
+  };
+  std::vector<CapturePoint> pts = {
+      {{0.0f, 0.0f, -0.2f}, {0, 1, 0}},                                  // beside the box
+      {{0.2f, 0.5f, -0.3f}, {-1, 0, 0}},                                 // on its side
+      {{0.5f, 1.1f, -0.2f}, {0, 1, 0}},                                  // on top
+      {{-0.4f, 0.3f, 0.5f}, glm::normalize(glm::vec3(0.6f, 0.5f, -0.6f))},  // tilted, facing the box
+      {{-0.3f, 0.4f, -0.1f}, glm::normalize(glm::vec3(0.2f, 0.3f, 0.9f))},
+      {{0.4f, 0.6f, 0.5f}, {0, 1, 0}, /*fullSphere=*/true},
+      {{-1.0f, 0.8f, 0.0f}, {0, 1, 0}, /*fullSphere=*/true},
+  };
+  std::uniform_real_distribution<float> w(-1.5f, 1.5f);
+  for (int i = 0; i < 30; ++i) pts.push_back({{w(rng), 0.0f, w(rng)}, {0, 1, 0}});
+  const int n = 16;
+  for (CubeFrame frame : {CubeFrame::Normal, CubeFrame::Twisted}) {
+    CaptureOptions o;
+    o.cubeResolution = n;
+    o.cubeFrame = frame;
+    auto g = gl.capture(pts, o);
+    ASSERT_TRUE(g.ok()) << g.message();
+    const CaptureResult e = (*embree)->capture(pts, shade, o);
+    double worst = 0.0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double d = shDifference(*g, e, i);
+      worst = std::max(worst, d);
+      EXPECT_LE(d, 0.01) << (frame == CubeFrame::Normal ? "normal" : "twisted") << " point " << i;
+    }
+    std::printf("turned cubes (%s), %zu points, N = %d: largest SH difference %.2e of the DC\n",
+                frame == CubeFrame::Normal ? "normal" : "twisted", pts.size(), n, worst);
+    EXPECT_EQ(g->stats.rays, e.stats.rays);
+    EXPECT_EQ(g->stats.rays, uint64_t(pts.size() - 2) * uint64_t(3 * n * n) + 2 * uint64_t(6 * n * n));
+  }
+  // Not the world's cube: the tilted points see other directions.
+  CaptureOptions o;
+  o.cubeResolution = n;
+  auto world = gl.capture(pts, o);
+  ASSERT_TRUE(world.ok()) << world.message();
+  o.cubeFrame = CubeFrame::Normal;
+  auto normal = gl.capture(pts, o);
+  ASSERT_TRUE(normal.ok()) << normal.message();
+  EXPECT_NE(world->sh[3].c[0], normal->sh[3].c[0]);
+  EXPECT_EQ(world->sh[5].c[0], normal->sh[5].c[0]) << "a probe keeps the world's cube";
+}
+
 TEST(GlCapture, RefusesSamplersItDoesNotRender) {
   Scene s;
   GL_CAPTURE_OR_SKIP(gl, s);
