@@ -84,6 +84,10 @@ void main() {
   if (v_ids.y >= 0) L += texelFetch(u_materials, ivec2(v_ids.y, 0), 0).rgb;
   if ((v_ids.z & 1) != 0) L += texture(u_field, v_uv).rgb;
   if (!front && (v_ids.z & 2) == 0) L = vec3(0.0);
+  // A triangle seen almost edge-on can cover a pixel centre just outside itself (the
+  // rasteriser's fixed-point edges), where the perspective-correct interpolation divides by a
+  // 1/w near 0 and gives inf or NaN. It covers no solid angle: the pixel shows what lies behind.
+  if (any(isnan(L)) || any(isinf(L)) || any(isnan(v_rel)) || any(isinf(v_rel))) discard;
   o_radiance = vec4(L, front ? 1.0 : 2.0);
   gl_FragDepth = clamp(length(v_rel) * u_invFar, 0.0, 1.0);
 }

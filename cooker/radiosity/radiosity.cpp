@@ -732,6 +732,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
   co.cubeResolution = options.cubeResolution;
   co.jitter = options.jitter;
   co.sampler = options.sampler;
+  co.cubeFrame = options.cubeFrame;
   co.hemisphereSamples = options.hemisphereSamples;
   co.seed = options.seed;
   co.threads = options.threads;

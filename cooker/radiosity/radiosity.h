@@ -45,6 +45,7 @@ struct RadiosityOptions {
   bool jitter = false;
   CaptureSampler sampler = CaptureSampler::Cube;
   int hemisphereSamples = 0;   // CaptureSampler::Hemisphere: rays per texel; 0 = 3·cubeResolution²
+  CubeFrame cubeFrame = CubeFrame::World;  // Cube sampler: how each texel's cube is turned (cube_sh.h)
   // Adaptive interpolation (as lightmapper.h): with k passes, each pass captures every 2^k-th
   // texel of a page, then, level by level down to 1, interpolates a texel from its captured
   // neighbours 2^j away when they all belong to the same chart (same instance, consistent

@@ -6,7 +6,7 @@
 //
 // build/bin/bench_gazebo [--runs N] [--runs-large N (res >= 32)] [--threads T] [--texels-per-meter X] [--res 8,16,32]
 //                        [--strategies cube,gl,jitter,hemi,cube+interp,hemi+interp,hemi+interp+adapt,hemi+interp+onesided,
-//                                      hemi+interp+onesided+linear,...]
+//                                      hemi+interp+onesided+linear,gl+normal,cube+twist,...]
 //                        [--interpolation K] [--threshold T] [--ref-rows R] [--ref-stride S]
 //                        [--ref-sampler hemisphere|cube] [--ref-cache FILE]
 //
@@ -53,6 +53,7 @@ struct Strategy {
   bool adaptive = false;  // +adapt: adaptive ray count (first batch of 1/4, stop where unanimous)
   bool oneSided = false;  // +onesided: one-sided interpolation at chart edges and holes
   bool linear = false;    // +linear: the linear interpolation test
+  CubeFrame frame = CubeFrame::World;  // +normal / +twist: turned cubes (cube_sh.h; cube and gl)
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -263,12 +264,15 @@ int main(int argc, char** argv) {
       else if (parts[k] == "adapt") s.adaptive = true;
       else if (parts[k] == "onesided") s.oneSided = true;
       else if (parts[k] == "linear") s.linear = true;
+      else if (parts[k] == "normal") s.frame = CubeFrame::Normal;
+      else if (parts[k] == "twist") s.frame = CubeFrame::Twisted;
 
       else return usage(("unknown strategy modifier " + parts[k] + " in " + n).c_str());
     }
     if (s.oneSided && !s.interpolate) return usage(("+onesided needs +interp: " + n).c_str());
     if (s.linear && !s.interpolate) return usage(("+linear needs +interp: " + n).c_str());
     if (s.adaptive && s.sampler != CaptureSampler::Hemisphere) return usage(("+adapt needs hemi: " + n).c_str());
+    if (s.frame != CubeFrame::World && s.sampler != CaptureSampler::Cube) return usage(("+normal and +twist turn a cube: " + n).c_str());
     strategies.push_back(s);
   }
   // "gl": the cube texels rendered by the GL raster capture (cooker/capture/gl_radiance_capture.h).
@@ -294,6 +298,7 @@ int main(int argc, char** argv) {
       ro.threads = threads;
       ro.jitter = st.jitter;
       ro.sampler = st.sampler;
+      ro.cubeFrame = st.frame;
       ro.interpolationPasses = st.interpolate ? interpolation : 0;
       ro.interpolationThreshold = st.interpolate ? threshold : 0.0f;
       ro.oneSidedInterpolation = st.oneSided;

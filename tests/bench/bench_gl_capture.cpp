@@ -6,7 +6,7 @@
 // RMSE of GL against Embree. Then the GL time per point projected to lightmapper.h's job (255,779
 // gazebo texels at hemicube 64, every texel captured: its 131–138 s row without interpolation).
 // Run: build/bin/bench_gl_capture [--points 2000] [--reps 3] [--res 16,32,64] [--batch 512 (points per atlas)]
-//      [--embree 0 (GL rows only, no RMSE: for profiling)]
+//      [--embree 0 (GL rows only, no RMSE: for profiling)] [--frame world|normal|twist (CaptureOptions::cubeFrame)]
 //      [--clear-per-face 0|1] [--from-solid-angle 0|1] [--half 0|1] [--cull 0|1]: GlCaptureSetup's switches
 // llvmpipe's thread count is LP_NUM_THREADS (default: the cores); the Embree rows use 2 threads.
 #include <algorithm>
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   std::vector<int> resolutions = {16, 32, 64};
   GlCaptureSetup setup;
   bool withEmbree = true;
+  CubeFrame frame = CubeFrame::World;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--points") count = size_t(std::atol(argv[i + 1]));
@@ -57,7 +58,11 @@ int main(int argc, char** argv) {
     else if (a == "--half") setup.halfFloatAtlas = std::atoi(argv[i + 1]) != 0;
     else if (a == "--cull") setup.cullClusters = std::atoi(argv[i + 1]) != 0;
     else if (a == "--batch") setup.maxPointsPerBatch = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--reps") reps = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--frame") {
+      const std::string f = argv[i + 1];
+      frame = f == "normal" ? CubeFrame::Normal : f == "twist" ? CubeFrame::Twisted : CubeFrame::World;
+      if (f != "world" && f != "normal" && f != "twist") { std::fprintf(stderr, "--frame world|normal|twist\n"); return 2; }
+    } else if (a == "--reps") reps = std::max(1, std::atoi(argv[i + 1]));
     else if (a == "--res") {
       resolutions.clear();
       std::stringstream ss(argv[i + 1]);
@@ -90,6 +95,7 @@ int main(int argc, char** argv) {
     CaptureOptions o;
     o.cubeResolution = n;
     o.threads = 2;
+    o.cubeFrame = frame;
     CaptureResult ref;
     for (int occlusion = 1; withEmbree && occlusion >= 0; --occlusion) {
       o.occlusionOnly = occlusion == 1;
@@ -114,6 +120,10 @@ int main(int argc, char** argv) {
       g = std::move(*res);
     }
     double se = 0.0;
+    size_t notFinite = 0;
+    for (size_t i = 0; i < pts.size(); ++i)
+      for (int k = 0; k < 4; ++k) notFinite += std::isfinite(g.sh[i].c[size_t(k)].x) ? 0 : 1;
+    if (notFinite) std::printf("GL: %zu coefficients not finite\n", notFinite);
     for (size_t i = 0; withEmbree && i < pts.size(); ++i) {
       const double d = (g.sh[i].c[0].x - ref.sh[i].c[0].x) / norm;
       se += d * d;

@@ -592,3 +592,50 @@ TEST(GlCapture, RefusesSamplersItDoesNotRender) {
 }
 
 }  // namespace
+namespace {
+
+// A regression case from the gazebo's sky-occlusion bake with twisted cubes (res 40): a point whose
+// face sees a triangle almost edge-on, in a tile position where llvmpipe's rasteriser covers a
+// pixel centre just outside that sliver; the perspective-correct interpolation there divides by a
+// 1/w near 0 and gave NaN radiance, which the projection summed into the point's SH (and, for the
+// other points of the batch in the same columns, theirs). The render shader drops such fragments.
+// Every point must come out finite and as it does when captured alone.
+TEST(GlCapture, EdgeOnSliversGiveNoNonFiniteValues) {
+  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
+  auto scene = importScene(path);
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  GL_CAPTURE_OR_SKIP(gl, *scene);
+  GlRadianceScene field;
+  field.sky = glm::vec3(1.0f);
+  ASSERT_TRUE(gl.setRadiance(field).ok());
+  CapturePoint p{{-0.330556005f, 0.497996002f, -0.0817176327f}, {1, 0, 0}};
+  p.sampleKey = 88051;
+  CapturePoint q{{-0.333448648f, 0.0818030015f, 0.167247459f}, {0, 1, 0}};
+  q.sampleKey = 191552;
+  CaptureOptions o;
+  o.cubeResolution = 40;
+  o.cubeFrame = CubeFrame::Twisted;
+  o.normalOffset = 1e-4f;
+  o.seed = 7920;
+  auto alone = gl.capture({p, q}, o);
+  ASSERT_TRUE(alone.ok()) << alone.message();
+  std::vector<CapturePoint> many(512, q);
+  many[282] = p;
+  auto r = gl.capture(many, o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  size_t notFinite = 0, differ = 0;
+  for (size_t i = 0; i < many.size(); ++i) {
+    const glim::math::Sh1Rgb& want = alone->sh[i == 282 ? 0 : 1];
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 3; ++c) {
+        const float v = r->sh[i].c[size_t(k)][c];
+        notFinite += std::isfinite(v) ? 0 : 1;
+        differ += std::abs(v - want.c[size_t(k)][c]) <= 1e-5f * std::max(1.0f, std::abs(want.c[0][c])) ? 0 : 1;
+      }
+  }
+  EXPECT_EQ(notFinite, 0u);
+  EXPECT_EQ(differ, 0u) << "a point's result does not depend on its tile";
+}
+
+}  // namespace
