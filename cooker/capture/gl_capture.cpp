@@ -86,10 +86,13 @@ void main() {
   if (!front && (v_ids.z & 2) == 0) L = vec3(0.0);
   // A triangle seen almost edge-on can cover a pixel centre just outside itself (the
   // rasteriser's fixed-point edges), where the perspective-correct interpolation divides by a
-  // 1/w near 0 and gives inf or NaN. It covers no solid angle: the pixel shows what lies behind.
-  if (any(isnan(L)) || any(isinf(L)) || any(isnan(v_rel)) || any(isinf(v_rel))) discard;
+  // 1/w near 0 and gives inf or NaN. It covers no solid angle: such a fragment gets the cleared
+  // depth, 1, and fails the depth test (GL_LESS), so the pixel shows what lies behind. (Cheaper
+  // than discard on llvmpipe; the scene's far plane puts every real fragment below 0.99.)
+  float depth = length(v_rel) * u_invFar;
+  bool finite = !(any(isnan(L)) || any(isinf(L)) || isnan(depth) || isinf(depth));
   o_radiance = vec4(L, front ? 1.0 : 2.0);
-  gl_FragDepth = clamp(length(v_rel) * u_invFar, 0.0, 1.0);
+  gl_FragDepth = finite ? clamp(depth, 0.0, 1.0) : 1.0;
 }
 )";
 
