@@ -296,6 +296,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     ro.maxPasses = st.maxPasses;
     ro.jitter = st.jitter;
     ro.sampler = st.sampler;
+    ro.cubeFrame = st.cubeFrame;
     ro.hemisphereSamples = st.hemisphereSamples;
     ro.interpolationPasses = st.interpolationPasses;
     ro.interpolationThreshold = st.interpolationThreshold;
@@ -310,7 +311,11 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
     ro.metals = plan.on(Effect::Metals);
     report.sampler = st.sampler == CaptureSampler::Hemisphere
                          ? "hemisphere " + std::to_string(st.raysPerPoint) + " rays"
-                         : std::string(st.jitter ? "jittered " : "") + "cube " + std::to_string(st.cubeResolution);
+                         : std::string(st.jitter ? "jittered " : "") +
+                               (st.cubeFrame == CubeFrame::Twisted  ? "twisted "
+                                : st.cubeFrame == CubeFrame::Normal ? "normal-aligned "
+                                                                    : "") +
+                               "cube " + std::to_string(st.cubeResolution);
     if (st.interpolationPasses > 0 && st.interpolationThreshold > 0.0f)
       report.sampler += ", interpolation " + std::to_string(st.interpolationPasses) + " (threshold " +
                         fmt(st.interpolationThreshold) + (st.oneSidedInterpolation ? ", one-sided" : "") +

@@ -87,6 +87,7 @@ Result<BakeEstimate> estimateBake(const Scene& scene, const BakePlan& plan, form
     CaptureOptions co;
     co.cubeResolution = st.cubeResolution;
     co.sampler = st.sampler;
+    co.cubeFrame = st.cubeFrame;
     co.hemisphereSamples = st.hemisphereSamples;
     co.jitter = st.jitter;
     co.threads = st.threads;

@@ -55,6 +55,11 @@ enum class CubeFrame : uint8_t {
 // the Embree capture's point hash does (CaptureOptions::seed, CapturePoint::sampleKey or index).
 glm::mat3 cubeFrameMatrix(CubeFrame frame, const glm::vec3& normal, uint32_t seed, uint64_t key);
 
+// "world", "normal", "twist" (glimcook's --cube-frame values).
+inline const char* cubeFrameName(CubeFrame frame) {
+  return frame == CubeFrame::World ? "world" : frame == CubeFrame::Normal ? "normal" : "twist";
+}
+
 // Projects radiance[k] (one RGB value per texel of `layout`) to SH, accumulating in double.
 math::Sh1Rgb projectCubeToSh(const CubeLayout& layout, const glm::vec3* radiance);
 

@@ -62,6 +62,7 @@ uint64_t callKey(uint64_t context, int round, const std::vector<cook::CapturePoi
   }
   h.pod(o.cubeResolution).pod(uint8_t(o.jitter)).pod(uint8_t(o.sampler)).pod(o.hemisphereSamples);
   h.pod(uint8_t(o.occlusionOnly)).pod(uint8_t(o.adaptiveRays)).pod(o.adaptiveTolerance).pod(o.seed).pod(o.normalOffset);
+  h.pod(uint8_t(o.cubeFrame));
   return h.digest();
 }
 

@@ -57,6 +57,7 @@ struct BakeOptions {
   // Lightmap capture (docs/bake.md "Capture"); unset / negative = from quality.
   std::optional<CaptureSampler> sampler;
   CaptureBackend capture = CaptureBackend::Embree;  // --capture embree|gl
+  std::optional<CubeFrame> cubeFrame;  // --cube-frame world|normal|twist; unset = twist (the cube sampler only)
   int hemisphereSamples = 0;          // --samples: hemisphere rays per texel; 0 = 3·cube²
   int interpolationPasses = -1;       // --interpolation K: capture every 2^K-th texel first
   float interpolationThreshold = -1.0f;  // --interpolation-threshold; 0 = capture every texel

@@ -124,6 +124,9 @@ BakeSettings resolveSettings(const BakeOptions& o, const Scene* scene) {
   // The GL capture renders cube texels at their centres: the cube sampler, never jittered
   // (checkBakeOptions refuses the hemisphere's options with it).
   s.sampler = o.capture == CaptureBackend::Gl ? CaptureSampler::Cube : o.sampler.value_or(p.sampler);
+  // The cube sampler's cubes are turned to each texel's normal with a seeded twist unless told
+  // otherwise (docs/bake.md "Cube frames": the horizon on texel edges, aliasing as noise).
+  s.cubeFrame = s.sampler == CaptureSampler::Cube ? o.cubeFrame.value_or(CubeFrame::Twisted) : CubeFrame::World;
   s.hemisphereSamples = o.hemisphereSamples;
   if (s.sampler == CaptureSampler::Hemisphere) {
     const int rows = s.hemisphereSamples > 0 ? std::max(1, int(std::lround(std::sqrt(s.hemisphereSamples / 3.0))))
@@ -525,6 +528,11 @@ std::string BakePlan::json(int indent) const {
   if (s.bounceExtrapolation) kv.insert(kv.begin() + 10, {"bounceExtrapolation", "true"});
   if (s.laterPassRays < 1.0) kv.insert(kv.begin() + 10 + (s.bounceExtrapolation ? 1 : 0), {"laterPassRays", num(s.laterPassRays)});
   if (s.capture == CaptureBackend::Gl) kv.insert(kv.begin() + 3, {"capture", jsonString("gl")});
+  if (s.sampler == CaptureSampler::Cube) {  // after the sampler; hemisphere plans keep their bytes
+    auto at = kv.begin();
+    while (at != kv.end() && at->first != "sampler") ++at;
+    kv.insert(at == kv.end() ? at : at + 1, {"cubeFrame", jsonString(cubeFrameName(s.cubeFrame))});
+  }
   if (s.unwrap != UnwrapMode::Auto) kv.emplace_back("unwrap", jsonString(unwrapModeName(s.unwrap)));
   if (s.lightmapMinTexels != 16.0) kv.emplace_back("lightmapMinTexels", num(s.lightmapMinTexels));
   if (s.lightmapMinWidth != 1.0) kv.emplace_back("lightmapMinWidth", num(s.lightmapMinWidth));

@@ -36,6 +36,7 @@ struct BakeSettings {
   int cubeResolution = 32;
   CaptureSampler sampler = CaptureSampler::Hemisphere;
   CaptureBackend capture = CaptureBackend::Embree;  // gl: the cube sampler without jitter
+  CubeFrame cubeFrame = CubeFrame::World;  // the cube sampler's cubes (cube_sh.h); World with the hemisphere
   int hemisphereSamples = 0;   // 0 = 3·cubeResolution²
   int raysPerPoint = 0;        // what one lightmap capture traces at most (hemisphere: 3R²; cube: 3N²)
   int interpolationPasses = 0;

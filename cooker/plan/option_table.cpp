@@ -120,6 +120,22 @@ std::vector<BakeOptionSpec> makeTable() {
                },
                [](const O& o) -> std::string { return o.sampler ? samplerName(*o.sampler) : ""; },
                [](const S& s) -> std::string { return samplerName(s.sampler); }});
+  t.push_back({"cube-frame", OptionType::Choice, "world|normal|twist", 0, 0, false, "world|normal|twist",
+               "How the cube sampler turns each texel's cube: the world's axes, +Z along the texel's normal "
+               "(the horizon on texel edges, 3N^2 texels above it), or that turned about the normal by a "
+               "seeded angle per texel so that the cube's aliasing becomes noise (docs/bake.md \"Cube "
+               "frames\"). Only with the cube sampler.",
+               [](O& o, const std::string& v, const BakeOptionSpec& sp) -> Status {
+                 if (v == "world") o.cubeFrame = CubeFrame::World;
+                 else if (v == "normal") o.cubeFrame = CubeFrame::Normal;
+                 else if (v == "twist") o.cubeFrame = CubeFrame::Twisted;
+                 else return makeError(allowedValues(sp));
+                 return {};
+               },
+               [](const O& o) -> std::string { return o.cubeFrame ? cubeFrameName(*o.cubeFrame) : ""; },
+               [](const S& s) -> std::string {
+                 return s.sampler == CaptureSampler::Cube ? cubeFrameName(s.cubeFrame) : "twist (with --sampler cube or --capture gl)";
+               }});
   t.push_back({"capture", OptionType::Choice, "embree|gl", 0, 0, false, "embree|gl",
                "Who captures the lightmap texels: rays through Embree on the CPU, or cube maps rendered with "
                "GL 3.3 on a headless context (a GPU where there is one, else Mesa's llvmpipe), the cube "
@@ -505,6 +521,9 @@ Status validateBakeOptions(const BakeOptions& options) {
     return makeError("--texels-per-meter and --lightmap-budget both decide the lightmap density: give one of them");
   if (options.adaptiveRays && options.sampler && *options.sampler != CaptureSampler::Hemisphere)
     return makeError("--adaptive-rays needs the hemisphere sampler (--sampler hemisphere)");
+  if (options.cubeFrame && resolveSettings(options).sampler != CaptureSampler::Cube)
+    return makeError("--cube-frame turns the cube sampler's cubes: this bake uses the hemisphere sampler (add --sampler cube "
+                     "or --capture gl)");
   if (options.capture == CaptureBackend::Gl) {
     if (options.sampler && *options.sampler == CaptureSampler::Hemisphere)
       return makeError("--capture gl renders cube texels: --sampler hemisphere needs --capture embree");

@@ -320,9 +320,10 @@ TEST(OptionTable, ValidationOfProgramOptionsUsesTheSameRanges) {
 }
 
 TEST(OptionTable, HelpSaysWhatEveryOptionDoesItsDefaultAndItsRange) {
-  const std::string help = bakeOptionsHelp(1000);  // no wrapping: one block per option
+  const std::string help = "\n" + bakeOptionsHelp(1000);  // no wrapping: one block per option
   for (const BakeOptionSpec& s : bakeOptionTable()) {
-    const size_t at = help.find("--" + std::string(s.name));
+    // The option's own line (another's help may name it).
+    const size_t at = help.find("\n  --" + std::string(s.name) + (s.metavar.empty() ? "\n" : " "));
     ASSERT_NE(at, std::string::npos) << s.name;
     const size_t next = help.find("\n  --", at + 1);
     const std::string block = help.substr(at, next == std::string::npos ? std::string::npos : next - at);

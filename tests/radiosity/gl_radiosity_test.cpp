@@ -109,18 +109,22 @@ TEST(GlRadiosity, WhiteFurnaceWithinOnePercentAtEveryTexel) {
   Scene s;
   const float Le = 0.7f, a = 0.8f;
   addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(a), glm::vec3(Le)));
-  RadiosityOptions ro = cubeOptions(16);
-  Baked b = bakeGl(s, 4.0f, ro);
-  ASSERT_GT(b.lighting.passes.size(), 3u);
-  const double want = kPi * Le / (1.0 - a);
-  size_t checked = 0;
-  for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
-    for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
-      if (!b.texels.pages[pg].texels[i].valid()) continue;
-      ASSERT_NEAR(b.irradiance[pg][i].g, want, 0.01 * want) << "texel " << i;
-      ++checked;
-    }
-  EXPECT_GT(checked, 300u);
+  // The world's cubes and the bake's default, cubes twisted per texel (CubeFrame).
+  for (CubeFrame frame : {CubeFrame::World, CubeFrame::Twisted}) {
+    RadiosityOptions ro = cubeOptions(16);
+    ro.cubeFrame = frame;
+    Baked b = bakeGl(s, 4.0f, ro);
+    ASSERT_GT(b.lighting.passes.size(), 3u);
+    const double want = kPi * Le / (1.0 - a);
+    size_t checked = 0;
+    for (size_t pg = 0; pg < b.texels.pages.size(); ++pg)
+      for (size_t i = 0; i < b.texels.pages[pg].texels.size(); ++i) {
+        if (!b.texels.pages[pg].texels[i].valid()) continue;
+        ASSERT_NEAR(b.irradiance[pg][i].g, want, 0.01 * want) << "texel " << i << ", frame " << cubeFrameName(frame);
+        ++checked;
+      }
+    EXPECT_GT(checked, 300u);
+  }
 }
 
 TEST(GlRadiosity, UniformSkyOverAnOpenPlaneWithinHalfAPercent) {
@@ -129,15 +133,19 @@ TEST(GlRadiosity, UniformSkyOverAnOpenPlaneWithinHalfAPercent) {
   addGround(s, 200.0f, addMaterial(s, glm::vec3(0.5f)));
   s.sky.type = SkyType::Constant;
   s.sky.radiance = glm::vec3(1.3f);
-  Baked b = bakeGl(s, 0.05f, cubeOptions(32));
-  const double want = kPi * 1.3;
-  size_t n = 0;
-  for (size_t i = 0; i < b.irradiance[0].size(); ++i) {
-    if (!b.texels.pages[0].texels[i].valid()) continue;
-    EXPECT_NEAR(b.irradiance[0][i].r, want, 0.005 * want);
-    ++n;
+  for (CubeFrame frame : {CubeFrame::World, CubeFrame::Twisted}) {
+    RadiosityOptions ro = cubeOptions(32);
+    ro.cubeFrame = frame;
+    Baked b = bakeGl(s, 0.05f, ro);
+    const double want = kPi * 1.3;
+    size_t n = 0;
+    for (size_t i = 0; i < b.irradiance[0].size(); ++i) {
+      if (!b.texels.pages[0].texels[i].valid()) continue;
+      EXPECT_NEAR(b.irradiance[0][i].r, want, 0.005 * want) << "frame " << cubeFrameName(frame);
+      ++n;
+    }
+    EXPECT_GT(n, 300u);
   }
-  EXPECT_GT(n, 300u);
 }
 
 // A lit yard: ground, an outward box standing on it (its faces lightmapped), a sky, bounces.
@@ -176,6 +184,27 @@ TEST(GlRadiosity, SkyAndBouncesAgreeWithTheEmbreeCaptureOfTheSameCubeTexels) {
     EXPECT_GT(gl.lighting.passes[1].energy, 0.01 * gl.lighting.passes[0].energy);
     EXPECT_NEAR(gl.lighting.passes[1].energy, em.lighting.passes[1].energy, 0.005 * em.lighting.passes[1].energy);
   }
+}
+
+// The bake's default for the cube sampler: cubes turned to each texel's normal with a seeded twist
+// (CubeFrame::Twisted). Both backends turn them the same way, so they still see the same directions.
+TEST(GlRadiosity, TwistedCubesAgreeWithTheEmbreeCaptureOfTheSameDirections) {
+  REQUIRE_GL();
+  const Scene s = yard(SkyType::Gradient);
+  RadiosityOptions ro = cubeOptions(16);
+  ro.bounces = 1;
+  ro.cubeFrame = CubeFrame::Twisted;
+  const Baked gl = bakeGl(s, 8.0f, ro);
+  const Baked em = bakeEmbree(s, 8.0f, ro);
+  const Agreement g = compare(gl, em);
+  ro.cubeFrame = CubeFrame::World;
+  const Agreement w = compare(bakeGl(s, 8.0f, ro), em);
+  std::printf("twisted cubes: %zu texels, GL against Embree: rms %.4f, mean %+.4f, max %.4f (GL world cubes against "
+              "the twisted Embree ones: rms %.4f)\n",
+              g.texels, g.rms, g.mean, g.max, w.rms);
+  EXPECT_LT(g.rms, 0.005) << "mean " << g.mean << ", max " << g.max;
+  EXPECT_LT(std::abs(g.mean), 0.002);
+  EXPECT_GT(w.rms, 2.0 * g.rms) << "the twisted bake's directions are not the world cube's";
 }
 
 TEST(GlRadiosity, ShapeLightsAndVertexLitMeshesAgreeWithTheEmbreeCapture) {
@@ -271,6 +300,23 @@ TEST(GlRadiosity, ThePlanTakesTheCubeSamplerAndRefusesTheHemispheresOptions) {
   r.hemisphereSamples = 300;
   EXPECT_FALSE(validateBakeOptions(r).ok());
   EXPECT_TRUE(validateBakeOptions(o).ok());
+
+  // The cube sampler's cubes: twisted unless told otherwise; --cube-frame needs the cube sampler.
+  EXPECT_EQ(resolveSettings(o, nullptr).cubeFrame, CubeFrame::Twisted);
+  const BakeOptionSpec* frame = findBakeOption("cube-frame");
+  ASSERT_NE(frame, nullptr);
+  BakeOptions w = o;
+  ASSERT_TRUE(applyBakeOption(w, *frame, "world").ok());
+  EXPECT_EQ(resolveSettings(w, nullptr).cubeFrame, CubeFrame::World);
+  EXPECT_TRUE(validateBakeOptions(w).ok());
+  BakeOptions hf;
+  ASSERT_TRUE(applyBakeOption(hf, *frame, "normal").ok());
+  const glim::Status refused = validateBakeOptions(hf);  // the presets' hemisphere sampler
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("--cube-frame"), std::string::npos) << refused.message();
+  EXPECT_NE(refused.message().find("hemisphere"), std::string::npos) << refused.message();
+  EXPECT_FALSE(applyBakeOption(hf, *frame, "diagonal").ok());
+  EXPECT_EQ(resolveSettings(BakeOptions{}, nullptr).cubeFrame, CubeFrame::World) << "the hemisphere sampler has no cube";
 }
 
 // glimcook on a generated level: the plan says gl, a bad combination fails naming the options and
@@ -289,6 +335,7 @@ TEST(GlRadiosity, GlimcookBakesWithTheGlCapture) {
   const std::string plan = readFile(dir + "/plan.json");
   EXPECT_NE(plan.find("\"capture\": \"gl\""), std::string::npos) << plan;
   EXPECT_NE(plan.find("\"sampler\": \"cube\""), std::string::npos);
+  EXPECT_NE(plan.find("\"cubeFrame\": \"twist\""), std::string::npos) << plan;
 
   EXPECT_NE(0, runCommand(bin + "/glimcook bake " + level + common + " --capture gl --sampler hemisphere -o " + dir +
                           "/bad.glim 2> " + dir + "/bad.txt"));
