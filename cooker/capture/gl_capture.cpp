@@ -108,7 +108,8 @@ uniform sampler2D u_radiance;  // the atlas
 uniform sampler2D u_weights;   // N x 6N: Y_i x solid angle
 uniform sampler2D u_centres;   // N x 6N: texel centre direction, solid angle
 uniform int u_fromSolidAngle;  // 1: the weights from the centre and solid angle, 0: from u_weights
-uniform sampler2D u_points;    // tile grid: normal in the cube's frame, w = 1 full sphere, 0 hemisphere, -1 no point
+uniform sampler2D u_points;    // tile grid: normal in the cube's frame, w = 1 full sphere, 0 hemisphere, 2 a turned
+                               // cube's hemisphere (+Z, face 5 wholly below), -1 no point
 uniform sampler2D u_frameX;    // tile grid: the world direction of the point's cube +X (CubeFrame)
 uniform sampler2D u_frameY;    // and of its +Y; +Z = X × Y
 uniform sampler2D u_sky;       // equirect sky (u_skyImage = 1)
@@ -138,11 +139,12 @@ void main() {
   vec3 fy = texelFetch(u_frameY, ivec2(tx, y / tileRows), 0).xyz;
   mat3 frame = mat3(fx, fy, cross(fx, fy));
   vec4 a0 = vec4(0.0), a1 = vec4(0.0), a2 = vec4(0.0), a3 = vec4(0.0);
-  if (point.w >= 0.0) {
+  if (point.w >= 0.0 && !(point.w == 2.0 && ly >= 5 * u_n)) {
     for (int i = 0; i < u_n; ++i) {
       vec4 cw = texelFetch(u_centres, ivec2(i, ly), 0);
       vec3 dir = cw.xyz;
       if (point.w == 0.0 && !(dot(dir, point.xyz) > 0.0)) continue;
+      if (point.w == 2.0 && !(dir.z > 0.0)) continue;
       vec4 t = texelFetch(u_radiance, ivec2(tx * u_n + i, y), 0);
       vec4 w = u_fromSolidAngle == 1 ? cw.w * vec4(0.28209479177387814, 0.4886025119029199 * dir.yzx)
                                      : texelFetch(u_weights, ivec2(i, ly), 0);
@@ -735,7 +737,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         const glm::vec3 cubeNormal = turned ? glm::vec3(0.0f, 0.0f, 1.0f) : p.normal;
         float* pd = &pointData[k * 4];
         pd[0] = cubeNormal.x; pd[1] = cubeNormal.y; pd[2] = cubeNormal.z;
-        pd[3] = p.fullSphere ? 1.0f : 0.0f;
+        pd[3] = p.fullSphere ? 1.0f : turned ? 2.0f : 0.0f;
         for (int c = 0; c < 3; ++c) {
           frameX[k * 4 + size_t(c)] = frame[0][c];
           frameY[k * 4 + size_t(c)] = frame[1][c];
