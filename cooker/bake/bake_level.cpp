@@ -342,6 +342,11 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
       if (!gl) return makeError(name + ": --capture gl: " + gl.message());
       glCapture = std::move(*gl);
       report.sampler += ", GL raster (" + glCapture->deviceInfo() + ")";
+      const std::string device = glCapture->deviceInfo();
+      if (device.find("llvmpipe") != std::string::npos || device.find("softpipe") != std::string::npos)
+        report.notes.push_back("--capture gl: the GL context is Mesa's software rasteriser, where the rays of --capture embree "
+                               "are faster (3-6x on light scenes, 50-60x on dense meshes: docs/performance.md \"GL raster "
+                               "capture\"); --capture gl is for machines with a GPU");
       if (plan.on(Effect::Metals))
         report.notes.push_back("--capture gl: metallic surfaces send their diffuse part to the lightmap captures (no "
                                "reflection in the rendered cube maps)");

@@ -362,6 +362,9 @@ TEST(GlRadiosity, GlimcookBakesWithTheGlCapture) {
                             dir + "/" + out + ".log 2>&1"))
         << readFile(dir + "/" + out + ".log");
   EXPECT_NE(readFile(dir + "/a.glim.log").find("GL raster"), std::string::npos);
+  if (readFile(dir + "/a.glim.log").find("llvmpipe") != std::string::npos) {
+    EXPECT_NE(readFile(dir + "/a.glim.log").find("software rasteriser"), std::string::npos) << "the bake says Embree is faster here";
+  }
   ASSERT_EQ(0, runCommand(bin + "/glimcook verify " + dir + "/a.glim > /dev/null"));
   const std::string a = readFile(dir + "/a.glim"), b = readFile(dir + "/b.glim");
   EXPECT_FALSE(a.empty());
