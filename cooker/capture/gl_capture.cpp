@@ -669,7 +669,13 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
   glFrontFace(GL_CCW);
   const float nearPlane = std::max(1e-7f, m.setup.nearFraction * std::max(options.normalOffset, 1e-6f));
   FaceAxes cubeAxes[6];
-  for (int f = 0; f < 6; ++f) cubeAxes[f] = faceAxes(f);
+  int frontIsCcw[6];
+  for (int f = 0; f < 6; ++f) {
+    cubeAxes[f] = faceAxes(f);
+    // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW. A
+    // point's cube frame is a rotation, so its faces keep the handedness of the world's.
+    frontIsCcw[f] = glm::determinant(glm::mat3(cubeAxes[f].u, cubeAxes[f].v, cubeAxes[f].a)) < 0.0f ? 1 : 0;
+  }
   // Shape lights do not occlude an occlusionOnly capture (the Embree occlusion rays ignore them).
   const GLsizei drawnIndices = options.occlusionOnly ? m.meshIndexCount : m.indexCount;
   std::vector<uint32_t> faceIndices;  // the batch's faces' triangles
@@ -683,7 +689,6 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
     bool planned = false;
     glm::vec3 eye{0.0f};
     FaceAxes axes[6];  // the faces' world axes (the point's cube frame)
-    int frontIsCcw[6] = {};
     float invFar = 0.0f, za = 0.0f, zb = 0.0f;
     FacePlan plan[6];
   };
@@ -756,11 +761,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
         farDist = farDist * 1.01f + 1e-3f;
         PointPlan& pp = pointPlans[k];
         pp.eye = eye;
-        for (int f = 0; f < 6; ++f) {
-          pp.axes[f] = {frame * cubeAxes[f].u, frame * cubeAxes[f].v, frame * cubeAxes[f].a};
-          // A right-handed camera (det[U; V; A] = −1) keeps the winding: CCW front faces stay CCW.
-          pp.frontIsCcw[f] = glm::determinant(glm::mat3(pp.axes[f].u, pp.axes[f].v, pp.axes[f].a)) < 0.0f ? 1 : 0;
-        }
+        for (int f = 0; f < 6; ++f) pp.axes[f] = {frame * cubeAxes[f].u, frame * cubeAxes[f].v, frame * cubeAxes[f].a};
         pp.invFar = 1.0f / farDist;
         // The depth row maps axis distance near..far to −1..1 (clipping only: depth is written linear).
         pp.za = (farDist + nearPlane) / (farDist - nearPlane);
@@ -884,7 +885,7 @@ Result<CaptureResult> GlCapture::capture(const std::vector<CapturePoint>& points
           }
           clip[3][2] = zb;
           glUniformMatrix4fv(uClip, 1, GL_FALSE, &clip[0][0]);
-          glUniform1i(uFront, pp.frontIsCcw[f]);
+          glUniform1i(uFront, frontIsCcw[f]);
           glDrawElements(GL_TRIANGLES, GLsizei(fp.count), GL_UNSIGNED_INT, reinterpret_cast<void*>(fp.first * sizeof(uint32_t)));
         }
       }

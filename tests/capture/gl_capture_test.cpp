@@ -27,6 +27,18 @@ constexpr double kPi = 3.14159265358979323846;
   if (!var##_made) GTEST_SKIP() << var##_made.message();                        \
   GlCapture& var = **var##_made
 
+// The gazebo (../shared/assets) as `scene`, and `gl` capturing it under a unit sky with black
+// geometry; skips where ../shared or a GL 3.3 core context is absent.
+#define GAZEBO_UNDER_A_UNIT_SKY_OR_SKIP(scene, gl)                                                   \
+  const std::string scene##_path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";                    \
+  if (!std::filesystem::exists(scene##_path)) GTEST_SKIP() << "no " << scene##_path << " (../shared absent)"; \
+  auto scene = importScene(scene##_path);                                                            \
+  ASSERT_TRUE(scene.ok()) << scene.message();                                                        \
+  GL_CAPTURE_OR_SKIP(gl, *scene);                                                                    \
+  GlRadianceScene scene##_sky;                                                                       \
+  scene##_sky.sky = glm::vec3(1.0f);                                                                 \
+  ASSERT_TRUE(gl.setRadiance(scene##_sky).ok())
+
 double irradiance(const CaptureResult& r, size_t i, const glm::vec3& n, int channel = 0) {
   return double(shIrradiance(r.sh[i].channel(channel), n));
 }
@@ -205,14 +217,7 @@ std::vector<CapturePoint> surfacePoints(const Scene& s, size_t count, uint32_t s
 // direction from the rasterised pixel centre, the Embree path from the texel centre in float).
 // Each texel's footprint is the same: one sample at its centre for both.
 TEST(GlCapture, GazeboSkyVisibilityMatchesEmbree) {
-  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
-  auto scene = importScene(path);
-  ASSERT_TRUE(scene.ok()) << scene.message();
-  GL_CAPTURE_OR_SKIP(gl, *scene);
-  GlRadianceScene field;
-  field.sky = glm::vec3(1.0f);
-  ASSERT_TRUE(gl.setRadiance(field).ok());
+  GAZEBO_UNDER_A_UNIT_SKY_OR_SKIP(scene, gl);
   auto embree = makeEmbreeCapture(*scene);
   ASSERT_TRUE(embree.ok()) << embree.message();
   const std::vector<CapturePoint> pts = surfacePoints(*scene, 300, 5);
@@ -591,24 +596,16 @@ TEST(GlCapture, RefusesSamplersItDoesNotRender) {
   EXPECT_FALSE(gl.capture({{}}, o).ok());
 }
 
-}  // namespace
-namespace {
 
 // A regression case from the gazebo's sky-occlusion bake with twisted cubes (res 40): a point whose
 // face sees a triangle almost edge-on, in a tile position where llvmpipe's rasteriser covers a
 // pixel centre just outside that sliver; the perspective-correct interpolation there divides by a
 // 1/w near 0 and gave NaN radiance, which the projection summed into the point's SH (and, for the
-// other points of the batch in the same columns, theirs). The render shader drops such fragments.
+// other points of the batch in the same columns, theirs). The render shader now sends such fragments
+// to the cleared depth, where they fail the depth test.
 // Every point must come out finite and as it does when captured alone.
 TEST(GlCapture, EdgeOnSliversGiveNoNonFiniteValues) {
-  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
-  auto scene = importScene(path);
-  ASSERT_TRUE(scene.ok()) << scene.message();
-  GL_CAPTURE_OR_SKIP(gl, *scene);
-  GlRadianceScene field;
-  field.sky = glm::vec3(1.0f);
-  ASSERT_TRUE(gl.setRadiance(field).ok());
+  GAZEBO_UNDER_A_UNIT_SKY_OR_SKIP(scene, gl);
   CapturePoint p{{-0.330556005f, 0.497996002f, -0.0817176327f}, {1, 0, 0}};
   p.sampleKey = 88051;
   CapturePoint q{{-0.333448648f, 0.0818030015f, 0.167247459f}, {0, 1, 0}};
