@@ -5,7 +5,7 @@
 
 namespace glim::cook {
 
-TailEstimate estimateTail(const std::vector<double>& increments) {
+TailEstimate estimateTail(const std::vector<double>& increments, double ceiling) {
   TailEstimate t;
   if (increments.size() < size_t(kTailWindow)) {
     t.why = "fewer than four bounces";
@@ -22,20 +22,30 @@ TailEstimate estimateTail(const std::vector<double>& increments) {
     t.why = "the increments do not shrink";
     return t;
   }
-  if (r3 > r2 + kRatioNoise) {
-    // A rising ratio (light still reaching new places, parts decaying at different rates):
-    // the last ratio says nothing about the ones to come.
-    t.why = "the ratio is rising";
-    return t;
-  }
   const double d1 = std::abs(r2 - r1), d2 = std::abs(r3 - r2);
   if (d2 > kMaxRatioChange) {
     t.why = "the ratio is unstable";
     return t;
   }
   const double q = d1 > 0.0 ? d2 / d1 : d2 > 0.0 ? 1.0 : 0.0;
-  if (d2 > kRatioNoise && q > kMaxSettleRate) {
-    t.why = "the ratio is not settling";
+  // A rising ratio (light still reaching new places, parts decaying at different rates): the
+  // last ratio says nothing about the ones to come — unless the scene's ceiling bounds them.
+  const char* refusal = r3 > r2 + kRatioNoise                        ? "the ratio is rising"
+                        : d2 > kRatioNoise && q > kMaxSettleRate ? "the ratio is not settling"
+                                                                   : nullptr;
+  if (refusal) {
+    // The last ratio may sit above the ceiling by the sums' noise, not by more.
+    if (!(ceiling > 0.0 && ceiling < 1.0 && r3 <= ceiling + kRatioNoise && ceiling - r3 <= kMaxRatioChange)) {
+      t.why = refusal;
+      return t;
+    }
+    const double lo = std::max(0.0, r3 - std::max(d2, kRatioFloor)), hi = std::max(ceiling, r3);
+    t.extrapolate = true;
+    t.underCeiling = true;
+    t.ratio = r3;
+    t.ratioHigh = hi;
+    t.tailFactor = r3 / (1.0 - r3);
+    t.boundFactor = std::max(hi / (1.0 - hi) - t.tailFactor, t.tailFactor - lo / (1.0 - lo));
     return t;
   }
   const double qc = std::min(q, kMaxSettleRate);
@@ -46,9 +56,26 @@ TailEstimate estimateTail(const std::vector<double>& increments) {
   }
   t.extrapolate = true;
   t.ratio = r3;
+  t.ratioHigh = r3 + D;
   t.tailFactor = r3 / (1.0 - r3);
   t.boundFactor = D / ((1.0 - r3) * (1.0 - r3 - D));
   return t;
+}
+
+std::vector<TailEstimate> estimateSceneTails(const std::vector<std::vector<double>>& series) {
+  std::vector<TailEstimate> out(series.size());
+  double ceiling = 0.0;
+  for (size_t g = 0; g < series.size(); ++g) {
+    out[g] = estimateTail(series[g]);
+    if (out[g].extrapolate) ceiling = std::max(ceiling, out[g].ratioHigh);
+  }
+  if (ceiling > 0.0)
+    for (size_t g = 0; g < series.size(); ++g)
+      if (!out[g].extrapolate) {
+        const TailEstimate under = estimateTail(series[g], ceiling);
+        if (under.extrapolate) out[g] = under;
+      }
+  return out;
 }
 
 double laterPassShare(double laterPassRays, double previousEnergy, double directEnergy) {

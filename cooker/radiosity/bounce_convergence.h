@@ -16,6 +16,8 @@ struct TailEstimate {
   double ratio = 0.0;        // r: the last ratio of successive increments
   double tailFactor = 0.0;   // tail = tailFactor × the last increment (r/(1−r))
   double boundFactor = 0.0;  // |error of the tail| ≤ boundFactor × the last increment
+  double ratioHigh = 0.0;    // the highest later ratio the bound allows for
+  bool underCeiling = false; // a rising or unsettled ratio bounded by the scene's ceiling (below)
   const char* why = "";      // why there is no tail ("" when there is one)
 };
 
@@ -41,7 +43,27 @@ constexpr int kTailWindow = 4;
 // the ratio × max(1, q/(1−q)) (q = how fast the changes shrink: what a geometric approach to
 // the limit still moves), at least kRatioFloor: then the true tail lies within
 // Δ_n·D/((1−r)(1−r−D)) of Δ_n·r/(1−r).
-TailEstimate estimateTail(const std::vector<double>& increments);
+//
+// `ceiling` (0 = none): the highest ratio the scene's settled series allow for (the largest
+// ratioHigh of the series extrapolated without one). Where the light of one part of the scene
+// keeps feeding another, every part's ratio tends to the transport's dominant eigenvalue, and
+// a part that starts lower approaches it from below, slowly and through the noise of its sums
+// (a corner instance of a grid, a statue in a bright room): its ratio rises, or wanders by
+// more than kRatioNoise, for many passes. Such a series — still shrinking, its last change at
+// most kMaxRatioChange, its last ratio at most kMaxRatioChange below the ceiling and at most
+// kRatioNoise above it — gets the tail at its last ratio (an underestimate while the ratio
+// rises: it never adds more than the light still to come when the ratio only rises toward the
+// ceiling) with a bound that covers every later ratio in [r₃ − max(d, kRatioFloor),
+// max(ceiling, r₃)]. The ceiling is the
+// Collatz–Wielandt argument at the level of the series: under a nonnegative transport the
+// largest ratio of successive increments over the points never grows from one pass to the
+// next, so no part's ratio later exceeds the highest one settled now.
+TailEstimate estimateTail(const std::vector<double>& increments, double ceiling = 0.0);
+
+// Every series of one colour channel of a scene (one per instance): estimateTail on each, then
+// once more, with the largest ratioHigh of those extrapolated as the ceiling, on each that was
+// refused.
+std::vector<TailEstimate> estimateSceneTails(const std::vector<std::vector<double>>& series);
 
 // Share of the first pass's rays for a pass that sees only reflected light:
 // laterPassRays × (the previous pass's energy / the brightest direct pass's energy) — the

@@ -895,13 +895,16 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
     // channel, with the ratios estimated below (a part of the instance that decays at another
     // rate, or noise, shows here; the tail multiplies it).
     std::vector<glm::dvec3> deviation(groups, glm::dvec3(0.0));
+    // Per channel, over the instances: a series whose ratio still rises toward the others' (or
+    // wanders in their noise) gets a tail under the settled ones' ceiling (estimateSceneTails).
     std::vector<std::array<TailEstimate, 3>> estimates(groups);
-    for (size_t g = 0; g < groups; ++g)
-      for (int c = 0; c < 3; ++c) {
-        std::vector<double> series(n);
-        for (size_t k = 0; k < n; ++k) series[k] = groupIncrements[k][g][c];
-        estimates[g][size_t(c)] = estimateTail(series);
-      }
+    for (int c = 0; c < 3; ++c) {
+      std::vector<std::vector<double>> series(groups, std::vector<double>(n));
+      for (size_t g = 0; g < groups; ++g)
+        for (size_t k = 0; k < n; ++k) series[g][k] = groupIncrements[k][g][c];
+      const std::vector<TailEstimate> channel = estimateSceneTails(series);
+      for (size_t g = 0; g < groups; ++g) estimates[g][size_t(c)] = channel[g];
+    }
     if (recentSh.size() >= 2) {
       const auto& shN = recentSh[recentSh.size() - 1];
       const auto& shP = recentSh[recentSh.size() - 2];
@@ -931,6 +934,7 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
           continue;
         }
         ++sum.extrapolated;
+        sum.underCeiling += t.underCeiling ? 1 : 0;
         // The tail multiplies the r-weighted mean of the last kTailPasses increments (each
         // an estimate of the last one under a constant ratio, so the mean is less noisy).
         double mean = 0.0, weight = 1.0;

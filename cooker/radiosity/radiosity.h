@@ -119,6 +119,7 @@ struct PassReport {
 struct BounceTail {
   size_t series = 0;        // (instance, colour channel) series that carried light in the last bounce
   size_t extrapolated = 0;  // of those, the ones given a tail
+  size_t underCeiling = 0;  // of those, the ones whose rising ratio the settled ones bound (estimateTail)
   const char* firstRefusal = "";  // why the first series without a tail has none
   // Luma of per-point irradiance sums over every bake point (texels and vertices):
   double total = 0.0;       // passes + tail

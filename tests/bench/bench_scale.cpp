@@ -174,6 +174,8 @@ int runChild(const Config& cfg, int n, bool instancing, bool verbose, bool censu
                    n, p.pass, (unsigned long long)p.rays, p.captured ? double(p.rays) / double(p.captured) : 0.0, p.captured,
                    p.refinedAtEdges, p.refinedByValue, p.interpolated, 100.0 * p.relativeGain, p.seconds,
                    p.rays ? 1e9 * p.seconds / double(p.rays) : 0.0);
+  if (verbose)
+    for (const std::string& note : report.notes) std::fprintf(stderr, "  N=%d note: %s\n", n, note.c_str());
   std::printf("row n=%d instancing=%d instances=%zu triangles=%zu pitch=%.4f valid=%zu pages=%d pagesize=%d "
               "rays=%llu probe_rays=%llu passes=%zu scene_s=%.4f texels_s=%.4f radiosity_s=%.4f total_s=%.4f "
               "scene_cpu=%.4f texels_cpu=%.4f radiosity_cpu=%.4f cpu_s=%.4f rss_before_kib=%ld hwm_kib=%ld\n",

@@ -459,6 +459,65 @@ TEST(BounceTail, TheBoundCoversARatioThatSettlesGeometrically) {
   }
 }
 
+TEST(BounceTail, ARisingRatioUnderTheScenesCeilingGetsATailThatNeverOvershoots) {
+  // Two parts decaying at 0.9 and 0.7: the ratio rises toward 0.9 from below for many passes.
+  // With a ceiling of 0.9 (another series of the scene settled there) the tail is the last
+  // ratio's — low, never above the truth — and the bound covers the truth.
+  std::vector<double> series;
+  for (int k = 1; k <= 200; ++k) series.push_back(std::pow(0.9, k) + std::pow(0.7, k));
+  const double ceiling = 0.9 + 1e-4;
+  for (size_t n = 6; n <= 16; ++n) {
+    std::vector<double> head(series.begin(), series.begin() + long(n));
+    EXPECT_STREQ(estimateTail(head).why, "the ratio is rising") << n;
+    const TailEstimate t = estimateTail(head, ceiling);
+    ASSERT_TRUE(t.extrapolate) << n << ": " << t.why;
+    EXPECT_TRUE(t.underCeiling);
+    EXPECT_DOUBLE_EQ(t.ratioHigh, ceiling);
+    double truth = 0.0;
+    for (size_t k = n; k < series.size(); ++k) truth += series[k];
+    EXPECT_LE(t.tailFactor * head.back(), truth) << n << ": a rising ratio's tail errs low";
+    EXPECT_LE(truth - t.tailFactor * head.back(), t.boundFactor * head.back()) << n;
+  }
+  // A ceiling that says nothing about this series: far above its ratio, below it, or at 1.
+  std::vector<double> head(series.begin(), series.begin() + 6);
+  EXPECT_STREQ(estimateTail(head, 0.97).why, "the ratio is rising");
+  EXPECT_STREQ(estimateTail(head, 0.85).why, "the ratio is rising") << "more than the noise below its ratio";
+  EXPECT_STREQ(estimateTail(head, 1.0).why, "the ratio is rising");
+  // A settled series ignores the ceiling and tells the scene how high its ratio may go.
+  const TailEstimate settled = estimateTail({5.0, 4.5, 4.05, 3.645, 3.2805}, 0.95);
+  ASSERT_TRUE(settled.extrapolate);
+  EXPECT_FALSE(settled.underCeiling);
+  EXPECT_GT(settled.ratioHigh, 0.9);
+  EXPECT_LT(settled.ratioHigh, 0.9 + 2e-4);
+}
+
+TEST(BounceTail, TheScenesSettledSeriesSetTheCeilingForTheRisingOnes) {
+  // Per channel, one series per instance: one settled at 0.9, one rising toward it (a corner
+  // instance fed by the others), one rising far below it (another room), one whose light does
+  // not shrink. Only the second gets a tail under the ceiling.
+  std::vector<std::vector<double>> series(4);
+  for (int k = 1; k <= 8; ++k) {
+    series[0].push_back(5.0 * std::pow(0.9, k));
+    series[1].push_back(std::pow(0.9, k) + std::pow(0.7, k));
+    series[2].push_back(std::pow(0.5, k) + std::pow(0.3, k));
+    series[3].push_back(1.0 + 0.1 * k);
+  }
+  const std::vector<TailEstimate> t = estimateSceneTails(series);
+  ASSERT_EQ(t.size(), 4u);
+  ASSERT_TRUE(t[0].extrapolate);
+  EXPECT_FALSE(t[0].underCeiling);
+  ASSERT_TRUE(t[1].extrapolate) << t[1].why;
+  EXPECT_TRUE(t[1].underCeiling);
+  EXPECT_DOUBLE_EQ(t[1].ratioHigh, t[0].ratioHigh);
+  EXPECT_FALSE(t[2].extrapolate);
+  EXPECT_STREQ(t[2].why, "the ratio is rising");
+  EXPECT_FALSE(t[3].extrapolate);
+  // Without a settled series there is no ceiling: the rising one keeps the plain series.
+  const std::vector<TailEstimate> alone = estimateSceneTails({series[1], series[2]});
+  EXPECT_FALSE(alone[0].extrapolate);
+  EXPECT_FALSE(alone[1].extrapolate);
+}
+
 TEST(BounceTail, LaterPassesTraceFewerRaysWithAFloor) {
   EXPECT_EQ(laterPassShare(1.0, 0.1, 1.0), 1.0) << "1 = every pass as the first";
   EXPECT_DOUBLE_EQ(laterPassShare(0.25, 0.8, 1.0), 0.2);
@@ -551,6 +610,42 @@ TEST(Radiosity, TheTailNeverOvershootsWhereTheIncrementsDoNotDecayGeometrically)
   EXPECT_GT(dim, 300u) << "the dim box is there";
   EXPECT_GT(checked, 2 * dim - 10);
   RecordProperty("worst_overshoot_percent", std::to_string(100.0 * worstOver));
+  std::printf("worst overshoot over the plain series: %.3f %%, %zu passes, %s\n", 100.0 * worstOver,
+              tail.lighting.passes.size(), tail.lighting.notes.empty() ? "" : tail.lighting.notes.back().c_str());
+}
+
+TEST(Radiosity, AnInstanceRisingUnderABrighterOnesCeilingNeverOvershoots) {
+  // The two-box instance above (increments 0.9ᵏ + 0.7ᵏ: a ratio rising toward 0.9 for many
+  // passes) beside a separate box of albedo 0.9 whose own ratio settles at 0.9 early: that
+  // box's ratio is the ceiling under which the rising instance's series may take a tail
+  // (estimateSceneTails) — the case that tempts it most, since the dim box's points decay at
+  // 0.7, not at the instance's ratio (the bound's deviation term must keep the bake going).
+  // Every texel must stay within 1 % of the plain series run to convergence.
+  Scene s;
+  const float Le = 0.7f;
+  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
+  addBox(s, glm::vec3(4, -1, -1), glm::vec3(6, 1, 1), /*inward=*/true, addMaterial(s, glm::vec3(0.7f), glm::vec3(Le)));
+  mergeLastTwoInstances(s);
+  addBox(s, glm::vec3(-1, 4, -1), glm::vec3(1, 6, 1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
+  ASSERT_EQ(s.instances.size(), 2u);
+  Baked tail = bake(s, 4.0f, convergingOptions());
+  EXPECT_EQ(tail.lighting.tail.extrapolated, tail.lighting.tail.series);
+  RadiosityOptions plain = convergingOptions();
+  plain.bounceExtrapolation = false;
+  plain.laterPassRays = 1.0;
+  plain.bounces = 150;
+  Baked ref = bake(s, 4.0f, plain);
+  size_t checked = 0;
+  double worstOver = 0.0;
+  for (size_t pg = 0; pg < ref.texels.pages.size(); ++pg)
+    for (size_t i = 0; i < ref.texels.pages[pg].texels.size(); ++i) {
+      if (!ref.texels.pages[pg].texels[i].valid()) continue;
+      const double want = ref.irradiance[pg][i].g, got = tail.irradiance[pg][i].g;
+      ASSERT_NEAR(got, want, 0.01 * want) << "texel " << i;
+      worstOver = std::max(worstOver, got / want - 1.0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 900u);
   std::printf("worst overshoot over the plain series: %.3f %%, %zu passes, %s\n", 100.0 * worstOver,
               tail.lighting.passes.size(), tail.lighting.notes.empty() ? "" : tail.lighting.notes.back().c_str());
 }
