@@ -14,6 +14,7 @@
 
 #include "cooker/atlas/atlas.h"
 #include "cooker/capture/radiance_capture.h"
+#include "cooker/radiosity/radiosity.h"
 #include "cooker/shadow/distance_field.h"
 #include "platform/result.h"
 
@@ -27,6 +28,9 @@ struct BakeHooks {
   // Called as the stages of a lighting bake begin ("texels", "radiosity", "probes"), and with
   // "pack" once every lighting bake is done, before the levels are assembled.
   std::function<void(const char* stage)> stageStarts;
+  // Changes the lightmap bake's RadiosityOptions after the plan has set them: benchmarks use it
+  // to keep an earlier rule as a row of the same run (the bytes are then that rule's).
+  std::function<void(RadiosityOptions&)> adjustRadiosity;
   // RadiosityOptions::passStarts of the lightmap bake.
   std::function<void(int pass, const std::vector<glm::vec3>& lo, bool seesEmitters)> radiosityPassStarts;
   // The distance field: calls `bake` or supplies what an earlier call of it made.

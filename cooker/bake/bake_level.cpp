@@ -332,6 +332,7 @@ Result<BakedLighting> bakeLighting(const Scene& scene, const BakePlan& plan, con
         options.progress("pass " + std::to_string(pass), all ? double(done) / double(all) : 1.0);
       };
     ro.passStarts = hooks.radiosityPassStarts;
+    if (hooks.adjustRadiosity) hooks.adjustRadiosity(ro);
     if (hooks.stageStarts) hooks.stageStarts("radiosity");
     // --capture gl: the texels' cube maps are rendered; the rest of the radiosity's rays stay on Embree.
     std::unique_ptr<GlRadianceCapture> glCapture;

@@ -902,7 +902,11 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
       std::vector<std::vector<double>> series(groups, std::vector<double>(n));
       for (size_t g = 0; g < groups; ++g)
         for (size_t k = 0; k < n; ++k) series[g][k] = groupIncrements[k][g][c];
-      const std::vector<TailEstimate> channel = estimateSceneTails(series);
+      std::vector<TailEstimate> channel(groups);
+      if (options.tailCeiling)
+        channel = estimateSceneTails(series);
+      else
+        for (size_t g = 0; g < groups; ++g) channel[g] = estimateTail(series[g]);
       for (size_t g = 0; g < groups; ++g) estimates[g][size_t(c)] = channel[g];
     }
     if (recentSh.size() >= 2) {

@@ -38,6 +38,10 @@ struct RadiosityOptions {
   // the series without a tail would still add at their last ratio are below autoEpsilon of
   // the total.
   bool bounceExtrapolation = false;
+  // With the tail: a series whose ratio still rises toward the scene's settled ones, or wanders
+  // in their noise, gets its tail under their ceiling (estimateSceneTails); false = only the
+  // settled series get one (the rule before; benchmarks keep it as a row).
+  bool tailCeiling = true;
   // Passes that see only reflected light (pass 2 without a sun, pass ≥ 3) trace this share of
   // the first pass's rays × their predicted energy relative to the brightest direct pass, at
   // least 1/16 of them; 1 = every pass as the first.

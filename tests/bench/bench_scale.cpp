@@ -6,10 +6,13 @@
 //
 // build/bin/bench_scale [--n 1,2,4,8] [--quality draft|default|high] [--texels-per-meter 64]
 //                       [--threads 2] [--pitch M] [--modes instanced,flat] [--bounces N|auto] [--verbose]
+//                       [--against-plain P]
 //
 // modes: "instanced" bakes with --instancing on (the repeated mesh is one Embree sub-scene
 // referenced by every instance); "flat" with --instancing off (every instance's triangles copied
-// into one world-space scene, the bake before instancing).
+// into one world-space scene, the bake before instancing). A mode may end in "+settled": the bounce
+// tail's earlier rule, under which only series whose ratio has settled get a tail (no ceiling from
+// the scene's settled series: RadiosityOptions::tailCeiling off), kept as a row of the same run.
 //
 // --bounces N fixes the pass count (default auto, as the bake's): with a fixed count the time
 // per ray is compared over the same passes, apart from the growth in passes as the grid closes in.
@@ -23,6 +26,11 @@
 // in coherent packets and in incoherent ones (EmbreeSceneOptions::incoherentBelowRays).
 //
 // --verbose prints each bake's passes (rays, captured and interpolated texels) on stderr.
+//
+// --against-plain P bakes every row a second time as the plain series of P bounces (no tail,
+// the same passes up to where the row's bake stopped: the same seeds and ray counts) and prints
+// on stderr, per valid texel, the relative error of the row's irradiance (luma) against it: RMS,
+// max, mean, and the error of the total. What the tail and the stopping rule leave, not noise.
 //
 // Times are CPU seconds of the whole process (all threads) divided by the thread count: on a
 // shared machine they estimate the wall time of an idle one; the wall column shows the load.
@@ -54,6 +62,7 @@
 #include "cooker/capture/embree_capture.h"
 #include "cooker/import/import.h"
 #include "cooker/plan/lightmap_policy.h"
+#include "runtime/math/color.h"
 #include "tests/support/surface_points.h"
 
 namespace {
@@ -99,12 +108,13 @@ struct Config {
   int threads = 2;
   float pitch = 0.0f;  // metres between instance origins; 0 = 1.5 × the gazebo's footprint
   int bounces = -1;    // -1 = auto
+  int againstPlain = 0;  // --against-plain P; 0 = none
 };
 
 // One bake of the N × N grid; prints "row KEY=VALUE ..." on stdout.
 int runCensus(const Scene& scene, int n, bool instancing, int threads);
 
-int runChild(const Config& cfg, int n, bool instancing, bool verbose, bool census) {
+int runChild(const Config& cfg, int n, bool instancing, bool tailCeiling, bool verbose, bool census) {
   const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
   auto imported = importScene(path);
   if (!imported) {
@@ -154,13 +164,55 @@ int runChild(const Config& cfg, int n, bool instancing, bool verbose, bool censu
   const long rssBefore = statusKiB("VmRSS:");
   const double cpuBefore = cpuSeconds();
   BakeReport report;
-  auto level = bakeLevel(scene, options, report);
-  if (!level) {
-    std::fprintf(stderr, "bench_scale: %s\n", level.message().c_str());
+  BakeHooks hooks;
+  hooks.adjustRadiosity = [tailCeiling](RadiosityOptions& ro) { ro.tailCeiling = tailCeiling; };
+  std::vector<BakeReport> reports;
+  BakeDetail detail;
+  auto levels = bakeLevels(scene, options, {options.pack.target}, reports, cfg.againstPlain > 0 ? &detail : nullptr, &hooks);
+  if (!levels) {
+    std::fprintf(stderr, "bench_scale: %s\n", levels.message().c_str());
     return 2;
   }
-  const double cpu = cpuSeconds() - cpuBefore;
-  const long hwm = statusKiB("VmHWM:");
+  report = std::move(reports.front());
+  const double cpuOfRow = cpuSeconds() - cpuBefore;
+  const long hwmOfRow = statusKiB("VmHWM:");
+  if (cfg.againstPlain > 0) {
+    BakeHooks plainHooks;
+    plainHooks.adjustRadiosity = [&cfg](RadiosityOptions& ro) {
+      ro.bounceExtrapolation = false;
+      ro.bounces = cfg.againstPlain;
+    };
+    BakeDetail plain;
+    std::vector<BakeReport> plainReports;
+    auto plainLevels = bakeLevels(scene, options, {options.pack.target}, plainReports, &plain, &plainHooks);
+    if (!plainLevels) {
+      std::fprintf(stderr, "bench_scale: the plain series: %s\n", plainLevels.message().c_str());
+      return 2;
+    }
+    const auto got = accumulatedIrradiance(detail.lighting, detail.texels);
+    const auto want = accumulatedIrradiance(plain.lighting, plain.texels);
+    double sq = 0.0, worst = 0.0, mean = 0.0, sumGot = 0.0, sumWant = 0.0;
+    size_t count = 0;
+    for (size_t pg = 0; pg < want.size(); ++pg)
+      for (size_t i = 0; i < want[pg].size(); ++i) {
+        if (!plain.texels.pages[pg].texels[i].valid()) continue;
+        const double w = glim::math::luma(want[pg][i]), g = glim::math::luma(got[pg][i]);
+        if (!(w > 0.0)) continue;
+        const double e = g / w - 1.0;
+        sq += e * e;
+        worst = std::max(worst, std::abs(e));
+        mean += e;
+        sumGot += g;
+        sumWant += w;
+        ++count;
+      }
+    std::fprintf(stderr, "  N=%d against the plain series of %d bounces (%zu passes here): %zu texels, relative error RMS %.3f %%, "
+                 "max %.3f %%, mean %+.3f %%, of the total %+.3f %%\n",
+                 n, cfg.againstPlain, report.passes.size(), count, count ? 100.0 * std::sqrt(sq / double(count)) : 0.0,
+                 100.0 * worst, count ? 100.0 * mean / double(count) : 0.0, sumWant > 0.0 ? 100.0 * (sumGot / sumWant - 1.0) : 0.0);
+  }
+  const double cpu = cpuOfRow;
+  const long hwm = hwmOfRow;
   std::map<std::string, double> wall, cpuOf;
   for (const BakeStage& s : report.stages) {
     wall[s.name] += s.seconds;
@@ -301,12 +353,15 @@ int main(int argc, char** argv) {
     } else if (a == "--bounces") {
       if (std::string(v) == "auto") cfg.bounces = -1;
       else if ((cfg.bounces = std::atoi(v)) < 1) return usage("--bounces takes a count of at least 1 or auto");
+    } else if (a == "--against-plain") {
+      if ((cfg.againstPlain = std::atoi(v)) < 1) return usage("--against-plain takes a bounce count of at least 1");
     } else if (a == "--pitch") {
       cfg.pitch = float(std::atof(v));
     } else if (a == "--modes") {
       modes = split(v);
       for (const std::string& m : modes)
-        if (m != "instanced" && m != "flat") return usage("--modes takes instanced and/or flat");
+        if (m != "instanced" && m != "flat" && m != "instanced+settled" && m != "flat+settled")
+          return usage("--modes takes instanced and/or flat, each optionally with +settled");
     } else if (a == "--child") {
       childN = std::max(1, std::atoi(v));
     } else if (a == "--child-mode") {
@@ -316,7 +371,9 @@ int main(int argc, char** argv) {
     }
   }
   if (!(cfg.texelsPerMeter > 0.0f)) return usage("--texels-per-meter must be positive");
-  if (childN > 0) return runChild(cfg, childN, childMode != "flat", verbose, census);
+  if (childN > 0)
+    return runChild(cfg, childN, childMode.rfind("flat", 0) != 0, childMode.find("+settled") == std::string::npos, verbose,
+                    census);
   if (census) {
     std::printf("bench_scale --census: rays from the centre gazebo, 972 hemisphere rays per point, %d threads, CPU time\n",
                 cfg.threads);
@@ -355,9 +412,10 @@ int main(int argc, char** argv) {
   for (int n : sizes) {
     for (const std::string& mode : modes) {
       char cmd[1024];
-      std::snprintf(cmd, sizeof cmd, "'%s' --child %d --child-mode %s --quality %s --texels-per-meter %g --threads %d --pitch %g --bounces %s%s",
+      std::snprintf(cmd, sizeof cmd, "'%s' --child %d --child-mode %s --quality %s --texels-per-meter %g --threads %d --pitch %g --bounces %s%s%s",
                     self.c_str(), n, mode.c_str(), qualityName.c_str(), double(cfg.texelsPerMeter), cfg.threads,
-                    double(cfg.pitch), cfg.bounces < 0 ? "auto" : std::to_string(cfg.bounces).c_str(), verbose ? " --verbose" : "");
+                    double(cfg.pitch), cfg.bounces < 0 ? "auto" : std::to_string(cfg.bounces).c_str(), verbose ? " --verbose" : "",
+                    cfg.againstPlain > 0 ? (" --against-plain " + std::to_string(cfg.againstPlain)).c_str() : "");
       FILE* pipe = popen(cmd, "r");
       if (!pipe) {
         std::fprintf(stderr, "bench_scale: cannot run %s\n", cmd);
