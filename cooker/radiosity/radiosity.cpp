@@ -1013,10 +1013,12 @@ LightmapLighting bakeLightmap(const Scene& scene, const AtlasLayout& atlas, cons
           }
         }
       }
-      char line[200];
+      char line[256];
       std::snprintf(line, sizeof line,
-                    "bounce tail: %zu of %zu instance channels extrapolated, %.2f %% of the total, error bound %.3f %%",
-                    out.tail.extrapolated, out.tail.series, out.tail.total > 0.0 ? 100.0 * out.tail.tail / out.tail.total : 0.0,
+                    "bounce tail: %zu of %zu instance channels extrapolated%s, %.2f %% of the total, error bound %.3f %%",
+                    out.tail.extrapolated, out.tail.series,
+                    out.tail.underCeiling ? (" (" + std::to_string(out.tail.underCeiling) + " under the settled ones' ratio)").c_str() : "",
+                    out.tail.total > 0.0 ? 100.0 * out.tail.tail / out.tail.total : 0.0,
                     out.tail.total > 0.0 ? 100.0 * out.tail.bound / out.tail.total : 0.0);
       out.notes.push_back(std::string(line) + (out.tail.extrapolated < out.tail.series
                                                    ? std::string("; the others are the plain series (") +

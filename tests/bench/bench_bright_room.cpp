@@ -7,7 +7,8 @@
 //                             [--later-pass-rays F] [--eps 1e-2,3e-3,...] [--ref-bounces N]
 //
 // Rows: the plain series (equal rays per pass, auto stops when a pass adds < ε) and the
-// converging bounces (geometric tail + fewer rays on reflected-light passes), each at every ε
+// converging bounces (geometric tail + fewer rays on reflected-light passes), and the same with
+// the tail's earlier rule (only settled series, no ceiling from the scene), each at every ε
 // of the ladder, in one run; per row the median wall time of the bake's radiosity, its passes,
 // rays in first-pass equivalents, and its error against the converged solution: the plain
 // series with --ref-bounces fixed passes and the same first pass (same seed and rays), so the
@@ -149,14 +150,18 @@ int main(int argc, char** argv) {
               texels.stats().valid(), res, 3 * res * res, threads, runs, refBounces, refSeconds);
 
   std::vector<Row> rows;
-  for (int strategy = 0; strategy < 2; ++strategy)
+  // 0: the plain series; 1: the tail (with the scene's ceiling) and fewer later rays; 2: the
+  // same with the earlier tail rule, only settled series extrapolated (tailCeiling off).
+  const std::string later = " + later-pass rays " + std::to_string(laterPassRays).substr(0, 4);
+  for (int strategy = 0; strategy < 3; ++strategy)
     for (double eps : ladder) {
       RadiosityOptions ro = base;
       ro.autoEpsilon = eps;
-      ro.bounceExtrapolation = strategy == 1;
-      ro.laterPassRays = strategy == 1 ? laterPassRays : 1.0;
+      ro.bounceExtrapolation = strategy >= 1;
+      ro.tailCeiling = strategy == 1;
+      ro.laterPassRays = strategy >= 1 ? laterPassRays : 1.0;
       Row row;
-      row.strategy = strategy == 0 ? "plain series" : "tail + later-pass rays " + std::to_string(laterPassRays).substr(0, 4);
+      row.strategy = strategy == 0 ? "plain series" : strategy == 1 ? "tail" + later : "tail, settled series only" + later;
       row.epsilon = eps;
       std::vector<double> times;
       LightmapLighting l;
@@ -194,12 +199,13 @@ int main(int argc, char** argv) {
   for (const Row& r : rows)
     std::printf("| %s | %g | %zu | %.2f | %.3f | %.2f %% | %.2f %% | %+.2f %% |\n", r.strategy.c_str(), r.epsilon, r.passes,
                 r.firstPasses, r.seconds, 100.0 * r.rmsRel, 100.0 * r.maxRel, 100.0 * r.meanErr);
-  double best[2] = {0.0, 0.0};
+  double best[3] = {0.0, 0.0, 0.0};
   for (const Row& r : rows) {
-    const int k = r.strategy == "plain series" ? 0 : 1;
+    const int k = r.strategy == "plain series" ? 0 : r.strategy.rfind("tail, settled", 0) == 0 ? 2 : 1;
     if (r.rmsRel <= 0.01 && (best[k] == 0.0 || r.seconds < best[k])) best[k] = r.seconds;
   }
-  std::printf("time to 1 %% (RMS relative error per texel): plain %.3f s, converging %.3f s", best[0], best[1]);
+  std::printf("time to 1 %% (RMS relative error per texel): plain %.3f s, converging %.3f s, settled-only tail %.3f s",
+              best[0], best[1], best[2]);
   if (best[0] > 0.0 && best[1] > 0.0) std::printf(": %.1fx faster\n", best[0] / best[1]);
   else std::printf(": a strategy never reached 1 %% on this ladder\n");
   return 0;
