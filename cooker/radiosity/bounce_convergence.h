@@ -54,10 +54,12 @@ constexpr int kTailWindow = 4;
 // kRatioNoise above it — gets the tail at its last ratio (an underestimate while the ratio
 // rises: it never adds more than the light still to come when the ratio only rises toward the
 // ceiling) with a bound that covers every later ratio in [r₃ − max(d, kRatioFloor),
-// max(ceiling, r₃)]. The ceiling is the
-// Collatz–Wielandt argument at the level of the series: under a nonnegative transport the
-// largest ratio of successive increments over the points never grows from one pass to the
-// next, so no part's ratio later exceeds the highest one settled now.
+// max(ceiling, r₃)]. The ceiling rests on the Collatz–Wielandt bound: under a nonnegative
+// transport the largest ratio of successive increments over the points never grows from one
+// pass to the next. The settled series' highest ratio stands in for that maximum (the points'
+// own ratios are noise at these ray counts), so it is an estimate, not a proof; the bake's
+// deviation term (Σ|Eₙ − r·Eₙ₋₁| over an instance's points) catches points that decay otherwise,
+// and a ceiling raised by a noisy series only widens the bounds.
 TailEstimate estimateTail(const std::vector<double>& increments, double ceiling = 0.0);
 
 // Every series of one colour channel of a scene (one per instance): estimateTail on each, then
