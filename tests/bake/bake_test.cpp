@@ -6,10 +6,13 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "tests/support/gazebo_grid.h"
 #include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/encode_level.h"
+#include "cooker/radiosity/radiosity.h"
+#include "runtime/math/color.h"
 #include "runtime/format/reader.h"
 
 namespace {
@@ -295,6 +298,77 @@ TEST(Bake, GazeboBakesWithoutWarnings) {
   for (const auto& [k, v] : level->meta.entries) EXPECT_NE(k, "warning") << v;
   EXPECT_EQ(level->lightmapPages.size(), 1u);
   EXPECT_GT(report.validTexels, 5000u);
+}
+
+// A 3 × 3 grid of the gazebo at draft: the corner instances' ratios rise toward the centre's
+// for many passes (docs/performance.md "Scaling"). With the tail's ceiling the rising series
+// take a tail and the bake stops sooner than with the settled series alone, and it still
+// keeps --bounces auto's promise against the plain series run to convergence with the same
+// passes (same seeds and rays): the total within ε (10⁻³ at draft), every valid texel within 1 %.
+TEST(Bake, AGazeboGridsRisingInstancesTakeTheirTailUnderTheSettledOnesRatio) {
+  const std::string path = GLIM_SHARED_DIR "/assets/gazebo/gazebo.gltf";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared absent)";
+  auto scene = importScene(path);
+  ASSERT_TRUE(scene.ok()) << scene.message();
+  ASSERT_GT(test::gridTheGazebo(*scene, 3), 0.0f);
+  BakeOptions o;
+  o.quality = BakeQuality::Draft;
+  o.texelsPerMeter = 24.0f;
+  o.threads = 2;
+  struct Run {
+    BakeDetail detail;
+    size_t passes = 0;
+  };
+  auto run = [&](const std::function<void(RadiosityOptions&)>& adjust) {
+    BakeHooks hooks;
+    hooks.adjustRadiosity = adjust;
+    std::vector<BakeReport> reports;
+    Run r;
+    auto levels = bakeLevels(*scene, o, {o.pack.target}, reports, &r.detail, &hooks);
+    EXPECT_TRUE(levels.ok()) << levels.message();
+    r.passes = r.detail.lighting.passes.size();
+    return r;
+  };
+  const Run ceiling = run([](RadiosityOptions&) {});
+  const Run settled = run([](RadiosityOptions& ro) { ro.tailCeiling = false; });
+  const Run plain = run([](RadiosityOptions& ro) {
+    ro.bounceExtrapolation = false;
+    ro.bounces = 40;
+  });
+  EXPECT_GE(ceiling.detail.lighting.tail.underCeiling, 1u);
+  EXPECT_EQ(settled.detail.lighting.tail.underCeiling, 0u);
+  EXPECT_LT(ceiling.passes, settled.passes);
+  struct Error {
+    double rms = 0.0, worst = 0.0, total = 0.0;
+  };
+  auto error = [&](const Run& r) {
+    const auto got = accumulatedIrradiance(r.detail.lighting, r.detail.texels);
+    const auto want = accumulatedIrradiance(plain.detail.lighting, plain.detail.texels);
+    Error e;
+    double sq = 0.0, sumGot = 0.0, sumWant = 0.0;
+    size_t n = 0;
+    for (size_t pg = 0; pg < want.size(); ++pg)
+      for (size_t i = 0; i < want[pg].size(); ++i) {
+        const double w = math::luma(want[pg][i]), g = math::luma(got[pg][i]);
+        if (!plain.detail.texels.pages[pg].texels[i].valid() || !(w > 0.0)) continue;
+        sq += (g / w - 1.0) * (g / w - 1.0);
+        e.worst = std::max(e.worst, std::abs(g / w - 1.0));
+        sumGot += g;
+        sumWant += w;
+        ++n;
+      }
+    EXPECT_GT(n, 20000u);
+    e.rms = std::sqrt(sq / double(std::max<size_t>(n, 1)));
+    e.total = sumWant > 0.0 ? sumGot / sumWant - 1.0 : 1.0;
+    return e;
+  };
+  const Error withCeiling = error(ceiling), withoutCeiling = error(settled);
+  EXPECT_LT(std::abs(withCeiling.total), 1e-3);
+  EXPECT_LT(withCeiling.worst, 0.01);
+  std::printf("3 x 3 gazebo grid against the plain series: %zu passes with the ceiling (RMS %.3f %%, max %.3f %%, total %+.3f %%), "
+              "%zu without (RMS %.3f %%, max %.3f %%, total %+.3f %%)\n",
+              ceiling.passes, 100.0 * withCeiling.rms, 100.0 * withCeiling.worst, 100.0 * withCeiling.total, settled.passes,
+              100.0 * withoutCeiling.rms, 100.0 * withoutCeiling.worst, 100.0 * withoutCeiling.total);
 }
 
 }  // namespace

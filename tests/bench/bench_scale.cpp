@@ -63,6 +63,7 @@
 #include "cooker/import/import.h"
 #include "cooker/plan/lightmap_policy.h"
 #include "runtime/math/color.h"
+#include "tests/support/gazebo_grid.h"
 #include "tests/support/surface_points.h"
 
 namespace {
@@ -122,28 +123,12 @@ int runChild(const Config& cfg, int n, bool instancing, bool tailCeiling, bool v
     return 2;
   }
   Scene scene = std::move(*imported);
-  if (scene.instances.size() != 1) {
+  const float pitch = glim::test::gridTheGazebo(scene, n, cfg.pitch);
+  if (!(pitch > 0.0f)) {
     std::fprintf(stderr, "bench_scale: %s: expected one node with the gazebo mesh, found %zu\n", path.c_str(),
                  scene.instances.size());
     return 2;
   }
-  // The footprint of the model in the ground plane (x, z), to space the grid.
-  Bounds b;
-  const Instance model = scene.instances.front();
-  for (const Primitive& p : scene.meshes[size_t(model.mesh)].primitives)
-    for (const glm::vec3& v : p.positions) b.extend(glm::vec3(model.transform * glm::vec4(v, 1.0f)));
-  const float footprint = std::max(b.max.x - b.min.x, b.max.z - b.min.z);
-  const float pitch = cfg.pitch > 0.0f ? cfg.pitch : 1.5f * footprint;
-  scene.instances.clear();
-  for (int z = 0; z < n; ++z)
-    for (int x = 0; x < n; ++x) {
-      Instance inst = model;
-      inst.name = model.name + "_" + std::to_string(x) + "_" + std::to_string(z);
-      const glm::vec3 offset(float(x) * pitch - 0.5f * float(n - 1) * pitch, 0.0f,
-                             float(z) * pitch - 0.5f * float(n - 1) * pitch);
-      inst.transform = glm::translate(glm::mat4(1.0f), offset) * model.transform;
-      scene.instances.push_back(inst);
-    }
   size_t triangles = 0;
   for (const Instance& inst : scene.instances)
     for (const Primitive& p : scene.meshes[size_t(inst.mesh)].primitives) triangles += p.triangleCount();
