@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <utility>
 
 #include "tests/support/lightmap_bake.h"
@@ -579,34 +580,54 @@ TEST(Radiosity, WhiteFurnaceAtAlbedo09ConvergesWithinOnePercentInSixFirstPasses)
   EXPECT_GT(double(p.lighting.rays) / double(raysOfPass(p.lighting, 1)), 30.0);
 }
 
-TEST(Radiosity, TheTailNeverOvershootsWhereTheIncrementsDoNotDecayGeometrically) {
-  // One instance, two closed boxes apart, albedo 0.9 and 0.7, both emitting: the instance's
-  // increments are 0.9^k + 0.7^k, whose ratio rises for many passes and settles slowly
-  // (its changes shrink by 0.7/0.9 per pass). The result must stay
-  // within 1 % of the plain series run to convergence, texel by texel.
-  Scene s;
-  const float Le = 0.7f, kDimAlbedo = 0.7f;
-  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
-  addBox(s, glm::vec3(4, -1, -1), glm::vec3(6, 1, 1), /*inward=*/true, addMaterial(s, glm::vec3(kDimAlbedo), glm::vec3(Le)));
+// One instance of two closed boxes apart, every wall emitting Le, albedo 0.9 and kDimAlbedo:
+// its increments are 0.9^k + kDimAlbedo^k.
+constexpr float kTwoRateLe = 0.7f, kDimAlbedo = 0.7f;
+void addTwoRateInstance(Scene& s) {
+  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(kTwoRateLe)));
+  addBox(s, glm::vec3(4, -1, -1), glm::vec3(6, 1, 1), /*inward=*/true,
+         addMaterial(s, glm::vec3(kDimAlbedo), glm::vec3(kTwoRateLe)));
   mergeLastTwoInstances(s);
-  ASSERT_EQ(s.instances.size(), 1u);
-  Baked tail = bake(s, 4.0f, convergingOptions());
+}
+
+// Bakes s with the converging options and as the plain series run to convergence (150 passes
+// of equal rays, the same first pass), asserts every valid texel within 1 % of the plain
+// series and returns the worst overshoot; `each` sees every texel's plain value.
+double worstOvershootOfTheTail(const Scene& s, Baked& tail, size_t& checked,
+                               const std::function<void(double)>& each = {}) {
+  tail = bake(s, 4.0f, convergingOptions());
   RadiosityOptions plain = convergingOptions();
   plain.bounceExtrapolation = false;
   plain.laterPassRays = 1.0;
   plain.bounces = 150;
   Baked ref = bake(s, 4.0f, plain);
-  size_t checked = 0, dim = 0;
+  checked = 0;
   double worstOver = 0.0;
   for (size_t pg = 0; pg < ref.texels.pages.size(); ++pg)
     for (size_t i = 0; i < ref.texels.pages[pg].texels.size(); ++i) {
       if (!ref.texels.pages[pg].texels[i].valid()) continue;
       const double want = ref.irradiance[pg][i].g, got = tail.irradiance[pg][i].g;
-      ASSERT_NEAR(got, want, 0.01 * want) << "texel " << i;
+      EXPECT_NEAR(got, want, 0.01 * want) << "texel " << i;
+      if (std::abs(got - want) > 0.01 * want) return worstOver;
       worstOver = std::max(worstOver, got / want - 1.0);
       ++checked;
-      dim += want < 0.5 * kPi * Le / (1.0 - 0.9);
+      if (each) each(want);
     }
+  return worstOver;
+}
+
+TEST(Radiosity, TheTailNeverOvershootsWhereTheIncrementsDoNotDecayGeometrically) {
+  // The two-rate instance alone: a ratio that rises for many passes and settles slowly (its
+  // changes shrink by 0.7/0.9 per pass). The result must stay within 1 % of the plain series
+  // run to convergence, texel by texel.
+  Scene s;
+  addTwoRateInstance(s);
+  ASSERT_EQ(s.instances.size(), 1u);
+  Baked tail;
+  size_t checked = 0, dim = 0;
+  const double worstOver = worstOvershootOfTheTail(s, tail, checked, [&](double want) {
+    dim += want < 0.5 * kPi * kTwoRateLe / (1.0 - 0.9);
+  });
   EXPECT_GT(dim, 300u) << "the dim box is there";
   EXPECT_GT(checked, 2 * dim - 10);
   RecordProperty("worst_overshoot_percent", std::to_string(100.0 * worstOver));
@@ -615,36 +636,21 @@ TEST(Radiosity, TheTailNeverOvershootsWhereTheIncrementsDoNotDecayGeometrically)
 }
 
 TEST(Radiosity, AnInstanceRisingUnderABrighterOnesCeilingNeverOvershoots) {
-  // The two-box instance above (increments 0.9ᵏ + 0.7ᵏ: a ratio rising toward 0.9 for many
-  // passes) beside a separate box of albedo 0.9 whose own ratio settles at 0.9 early: that
-  // box's ratio is the ceiling under which the rising instance's series may take a tail
-  // (estimateSceneTails) — the case that tempts it most, since the dim box's points decay at
-  // 0.7, not at the instance's ratio (the bound's deviation term must keep the bake going).
-  // Every texel must stay within 1 % of the plain series run to convergence.
+  // The two-rate instance (a ratio rising toward 0.9 for many passes) beside a separate box of
+  // albedo 0.9 whose own ratio settles at 0.9 early: that box's ratio is the ceiling under
+  // which the rising instance's series may take a tail (estimateSceneTails) — the case that
+  // tempts it most, since the dim box's points decay at 0.7, not at the instance's ratio (the
+  // bound's deviation term must keep the bake going). Every texel must stay within 1 % of the
+  // plain series run to convergence.
   Scene s;
-  const float Le = 0.7f;
-  addBox(s, glm::vec3(-1), glm::vec3(1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
-  addBox(s, glm::vec3(4, -1, -1), glm::vec3(6, 1, 1), /*inward=*/true, addMaterial(s, glm::vec3(0.7f), glm::vec3(Le)));
-  mergeLastTwoInstances(s);
-  addBox(s, glm::vec3(-1, 4, -1), glm::vec3(1, 6, 1), /*inward=*/true, addMaterial(s, glm::vec3(0.9f), glm::vec3(Le)));
+  addTwoRateInstance(s);
+  addBox(s, glm::vec3(-1, 4, -1), glm::vec3(1, 6, 1), /*inward=*/true,
+         addMaterial(s, glm::vec3(0.9f), glm::vec3(kTwoRateLe)));
   ASSERT_EQ(s.instances.size(), 2u);
-  Baked tail = bake(s, 4.0f, convergingOptions());
-  EXPECT_EQ(tail.lighting.tail.extrapolated, tail.lighting.tail.series);
-  RadiosityOptions plain = convergingOptions();
-  plain.bounceExtrapolation = false;
-  plain.laterPassRays = 1.0;
-  plain.bounces = 150;
-  Baked ref = bake(s, 4.0f, plain);
+  Baked tail;
   size_t checked = 0;
-  double worstOver = 0.0;
-  for (size_t pg = 0; pg < ref.texels.pages.size(); ++pg)
-    for (size_t i = 0; i < ref.texels.pages[pg].texels.size(); ++i) {
-      if (!ref.texels.pages[pg].texels[i].valid()) continue;
-      const double want = ref.irradiance[pg][i].g, got = tail.irradiance[pg][i].g;
-      ASSERT_NEAR(got, want, 0.01 * want) << "texel " << i;
-      worstOver = std::max(worstOver, got / want - 1.0);
-      ++checked;
-    }
+  const double worstOver = worstOvershootOfTheTail(s, tail, checked);
+  EXPECT_EQ(tail.lighting.tail.extrapolated, tail.lighting.tail.series);
   EXPECT_GT(checked, 900u);
   std::printf("worst overshoot over the plain series: %.3f %%, %zu passes, %s\n", 100.0 * worstOver,
               tail.lighting.passes.size(), tail.lighting.notes.empty() ? "" : tail.lighting.notes.back().c_str());
