@@ -7,12 +7,12 @@
 #include <OpenImageIO/imageio.h>
 
 #include "tests/support/gazebo_grid.h"
+#include "tests/support/lightmap_error.h"
 #include "tests/support/scene_builders.h"
 #include "cooker/bake/bake_level.h"
 #include "cooker/import/import.h"
 #include "cooker/pack/encode_level.h"
 #include "cooker/radiosity/radiosity.h"
-#include "runtime/math/color.h"
 #include "runtime/format/reader.h"
 
 namespace {
@@ -338,31 +338,9 @@ TEST(Bake, AGazeboGridsRisingInstancesTakeTheirTailUnderTheSettledOnesRatio) {
   EXPECT_GE(ceiling.detail.lighting.tail.underCeiling, 1u);
   EXPECT_EQ(settled.detail.lighting.tail.underCeiling, 0u);
   EXPECT_LT(ceiling.passes, settled.passes);
-  struct Error {
-    double rms = 0.0, worst = 0.0, total = 0.0;
-  };
-  auto error = [&](const Run& r) {
-    const auto got = accumulatedIrradiance(r.detail.lighting, r.detail.texels);
-    const auto want = accumulatedIrradiance(plain.detail.lighting, plain.detail.texels);
-    Error e;
-    double sq = 0.0, sumGot = 0.0, sumWant = 0.0;
-    size_t n = 0;
-    for (size_t pg = 0; pg < want.size(); ++pg)
-      for (size_t i = 0; i < want[pg].size(); ++i) {
-        const double w = math::luma(want[pg][i]), g = math::luma(got[pg][i]);
-        if (!plain.detail.texels.pages[pg].texels[i].valid() || !(w > 0.0)) continue;
-        sq += (g / w - 1.0) * (g / w - 1.0);
-        e.worst = std::max(e.worst, std::abs(g / w - 1.0));
-        sumGot += g;
-        sumWant += w;
-        ++n;
-      }
-    EXPECT_GT(n, 20000u);
-    e.rms = std::sqrt(sq / double(std::max<size_t>(n, 1)));
-    e.total = sumWant > 0.0 ? sumGot / sumWant - 1.0 : 1.0;
-    return e;
-  };
-  const Error withCeiling = error(ceiling), withoutCeiling = error(settled);
+  const test::RelativeError withCeiling = test::relativeIrradianceError(ceiling.detail, plain.detail),
+                             withoutCeiling = test::relativeIrradianceError(settled.detail, plain.detail);
+  EXPECT_GT(withCeiling.texels, 20000u);
   EXPECT_LT(std::abs(withCeiling.total), 1e-3);
   EXPECT_LT(withCeiling.worst, 0.01);
   std::printf("3 x 3 gazebo grid against the plain series: %zu passes with the ceiling (RMS %.3f %%, max %.3f %%, total %+.3f %%), "

@@ -62,8 +62,8 @@
 #include "cooker/capture/embree_capture.h"
 #include "cooker/import/import.h"
 #include "cooker/plan/lightmap_policy.h"
-#include "runtime/math/color.h"
 #include "tests/support/gazebo_grid.h"
+#include "tests/support/lightmap_error.h"
 #include "tests/support/surface_points.h"
 
 namespace {
@@ -159,8 +159,9 @@ int runChild(const Config& cfg, int n, bool instancing, bool tailCeiling, bool v
     return 2;
   }
   report = std::move(reports.front());
-  const double cpuOfRow = cpuSeconds() - cpuBefore;
-  const long hwmOfRow = statusKiB("VmHWM:");
+  // The row's own cost, before the comparison's bake.
+  const double cpu = cpuSeconds() - cpuBefore;
+  const long hwm = statusKiB("VmHWM:");
   if (cfg.againstPlain > 0) {
     BakeHooks plainHooks;
     plainHooks.adjustRadiosity = [&cfg](RadiosityOptions& ro) {
@@ -174,30 +175,12 @@ int runChild(const Config& cfg, int n, bool instancing, bool tailCeiling, bool v
       std::fprintf(stderr, "bench_scale: the plain series: %s\n", plainLevels.message().c_str());
       return 2;
     }
-    const auto got = accumulatedIrradiance(detail.lighting, detail.texels);
-    const auto want = accumulatedIrradiance(plain.lighting, plain.texels);
-    double sq = 0.0, worst = 0.0, mean = 0.0, sumGot = 0.0, sumWant = 0.0;
-    size_t count = 0;
-    for (size_t pg = 0; pg < want.size(); ++pg)
-      for (size_t i = 0; i < want[pg].size(); ++i) {
-        if (!plain.texels.pages[pg].texels[i].valid()) continue;
-        const double w = glim::math::luma(want[pg][i]), g = glim::math::luma(got[pg][i]);
-        if (!(w > 0.0)) continue;
-        const double e = g / w - 1.0;
-        sq += e * e;
-        worst = std::max(worst, std::abs(e));
-        mean += e;
-        sumGot += g;
-        sumWant += w;
-        ++count;
-      }
+    const glim::test::RelativeError e = glim::test::relativeIrradianceError(detail, plain);
     std::fprintf(stderr, "  N=%d against the plain series of %d bounces (%zu passes here): %zu texels, relative error RMS %.3f %%, "
                  "max %.3f %%, mean %+.3f %%, of the total %+.3f %%\n",
-                 n, cfg.againstPlain, report.passes.size(), count, count ? 100.0 * std::sqrt(sq / double(count)) : 0.0,
-                 100.0 * worst, count ? 100.0 * mean / double(count) : 0.0, sumWant > 0.0 ? 100.0 * (sumGot / sumWant - 1.0) : 0.0);
+                 n, cfg.againstPlain, report.passes.size(), e.texels, 100.0 * e.rms, 100.0 * e.worst, 100.0 * e.mean,
+                 100.0 * e.total);
   }
-  const double cpu = cpuOfRow;
-  const long hwm = hwmOfRow;
   std::map<std::string, double> wall, cpuOf;
   for (const BakeStage& s : report.stages) {
     wall[s.name] += s.seconds;
